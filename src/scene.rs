@@ -88,6 +88,61 @@ pub struct Shifting {
     pub tfs: f64,
 }
 
+/// Velocity gradient of the non-Newtonian solver (`VelocityGradientType`, spec §2.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelGrad {
+    /// 1: one finite-difference estimate per pair (Fan et al. 2010), η per pair.
+    Fda,
+    /// 2: the SPH gradient per particle, η per particle.
+    Sph,
+}
+
+/// Viscous term of the non-Newtonian solver (`ViscoTreatment` 2 or 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NnVisco {
+    /// 2: Morris et al. (1997) laminar term with the effective viscosity.
+    Morris,
+    /// 3: the constitutive equation, τ = 2ηD and its SPH divergence.
+    ConstEq,
+}
+
+/// Which effective-viscosity law (see `solver::rheology`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HbpLaw {
+    /// DualSPHysics 5.0-NNewtonian's `GetEta_Effective` with its |D| (the default).
+    DualSphysics,
+    /// Papanastasiou (1987) as published, with γ̇ = sqrt(2 D:D) (`HbpLaw` = 2, `--hbplaw published`).
+    Published,
+}
+
+/// One phase, resolved (spec §2.1): EOS, mass, sound speed and rheology.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhaseConst {
+    pub mkfluid: u16,
+    pub rho0: f64,
+    pub gamma: f64,
+    pub b: f64,
+    /// `csound`, or 0 when the phase gives none: DualSPHysics then uses 0 as the phase's c̄
+    /// in the density diffusion term, which switches DDT off for that phase.
+    pub cs: f64,
+    pub mass: f64,
+    pub hbp: crate::solver::rheology::HbpParams,
+}
+
+/// The multiphase non-Newtonian configuration (`RheologyTreatment` = 2 with `<nnphases>`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MultiPhase {
+    /// Sorted by mkfluid, as DualSPHysics sorts them.
+    pub phases: Vec<PhaseConst>,
+    /// Phase index of each mk block of the particle set (None for boundary blocks).
+    pub block_phase: Vec<Option<u8>>,
+    pub grad: VelGrad,
+    pub visco: NnVisco,
+    pub law: HbpLaw,
+    /// λ of the viscous time-step limit dt3 = h²/(η_max·λ).
+    pub relaxation_dt: f64,
+}
+
 /// Command-line overrides (`-tmax:`, `-cfl:`, ...). `None` keeps the case's value.
 #[derive(Debug, Clone, Default)]
 pub struct Overrides {
@@ -101,6 +156,7 @@ pub struct Overrides {
     pub ddt_value: Option<f64>,
     pub shifting: Option<ShiftMode>,
     pub rhop_out: Option<(f64, f64)>,
+    pub hbp_law: Option<HbpLaw>,
 }
 
 /// Everything the solver and the writers need, resolved.
@@ -152,6 +208,8 @@ pub struct Scene {
     pub notes: Vec<String>,
     /// `<special><gauges>`, resolved (empty: no gauge work at all).
     pub gauges: Vec<crate::gauges::GaugeConfig>,
+    /// Non-Newtonian phases (None: the Newtonian solver, which pays nothing for them).
+    pub multiphase: Option<MultiPhase>,
 }
 
 /// DualSPHysics' `BORDER_MAP`: the default domain is the particle box plus 0.05·h.
@@ -165,9 +223,6 @@ impl Scene {
         p.check_required().map_err(|e| anyhow!("{e}"))?;
         if let Some(u) = case.blockers(Stage::Solver).next() {
             return Err(anyhow!("{}", u.to_error()));
-        }
-        if !case.special.phases.is_empty() {
-            bail!("{}: <nnphases> (non-Newtonian multiphase) is not implemented by this solver", case.file.display());
         }
         if particles.count(BlockKind::Moving) > 0 || particles.count(BlockKind::Floating) > 0 {
             bail!("{}: moving or floating particles are not implemented by the rsph solver yet", case.file.display());
@@ -211,7 +266,7 @@ impl Scene {
         let h = c.h;
         let cs0 = c.cs0;
         let dt_ini = if p.dt_ini > 0.0 { p.dt_ini } else { h / cs0 };
-        let dt_min = if p.dt_min > 0.0 { p.dt_min } else { p.coef_dt_min * h / cs0 };
+        let mut dt_min = if p.dt_min > 0.0 { p.dt_min } else { p.coef_dt_min * h / cs0 };
         let (case_min, case_max) = particles.bbox().ok_or_else(|| anyhow!("the case has no particles"))?;
         let border = BORDER_MAP * h;
         let (mut dmin, mut dmax) = match &p.domain {
@@ -267,6 +322,14 @@ impl Scene {
             bail!("CFL number must be > 0, is {cfl}");
         }
         let mut notes = Vec::new();
+        let multiphase = multiphase(case, c, particles, ov, &mut notes)?;
+        if multiphase.is_some() {
+            // DualSPHysics' ConfigConstantsMP: CoefDtMin·1e-5 replaces DtMin, given or not.
+            dt_min = p.coef_dt_min * 1e-5 * h / cs0;
+            if ddt != Ddt::None && multiphase.as_ref().is_some_and(|m| m.phases.iter().any(|ph| ph.cs == 0.0)) {
+                notes.push("DDT is off for the phases without <csound> (DualSPHysics uses c=0 for them)".into());
+            }
+        }
         if !case.special.outputparts.is_empty() {
             notes.push("<special><outputparts> filters are ignored: every particle is saved".into());
         }
@@ -321,6 +384,7 @@ impl Scene {
                 time_out,
                 particles,
             )?,
+            multiphase,
         })
     }
 
@@ -366,11 +430,15 @@ impl Scene {
         };
         let v = self.visco.value();
         let bf = self.visco_bound_factor;
-        s += &match self.visco {
+        if let Some(m) = &self.multiphase {
+            s += &format!(" - NN-MultiPhase({}, {:?})", if m.grad == VelGrad::Fda { "FDA" } else { "SPH" }, m.visco);
+        } else {
+            s += &match self.visco {
             Viscosity::Artificial { .. } => format!(" - Visco_Artificial({v}b{bf})"),
             Viscosity::Laminar { .. } => format!(" - Visco_Laminar({v}b{bf})"),
             Viscosity::LaminarSps { .. } => format!(" - Visco_LaminarSPS({v}b{bf})"),
-        };
+            };
+        }
         let code = match self.ddt {
             Ddt::None => 0,
             Ddt::Molteni => 1,
@@ -392,6 +460,62 @@ impl Scene {
     }
 }
 
+/// Resolves `<nnphases>` as DualSPHysics 5.0-NNewtonian does (`InitMultiPhase`,
+/// `ConfigConstantsMP`): phases sorted by mkfluid, B_k from the phase's csound or the case's
+/// cs0, masses ρ_k·dp^dim, each fluid mk block bound to its phase.
+fn multiphase(case: &Case, c: &Constants, ps: &ParticleSet, ov: &Overrides, notes: &mut Vec<String>) -> Result<Option<MultiPhase>> {
+    let p = &case.params;
+    let file = case.file.display();
+    if p.rheology_treatment != 2 {
+        if !case.special.phases.is_empty() {
+            notes.push("<nnphases> ignored: RheologyTreatment=1 (single-phase classic), as in DualSPHysics".into());
+        }
+        return Ok(None);
+    }
+    if case.special.phases.is_empty() {
+        bail!("{file}: RheologyTreatment=2 needs <special><nnphases>");
+    }
+    let visco = match p.visco_treatment {
+        2 => NnVisco::Morris,
+        3 => NnVisco::ConstEq,
+        _ => bail!("{file}: unsupported: artificial viscosity (ViscoTreatment=1) with <nnphases>: rsph models the phases' rheology with ViscoTreatment 2 or 3"),
+    };
+    if ov.visco.is_some() {
+        bail!("a viscosity override (-viscolamsps, ...) cannot be combined with <nnphases>");
+    }
+    let mut src: Vec<&crate::case::special::Phase> = case.special.phases.iter().collect();
+    src.sort_by_key(|ph| ph.mkfluid);
+    let dpk = if c.data2d { c.dp * c.dp } else { c.dp * c.dp * c.dp };
+    let mut phases = Vec::new();
+    for ph in src {
+        if ph.phasetype != 0 {
+            bail!("{file}: unsupported: phasetype={} in <phase mkfluid=\"{}\"> (only 0, non-Newtonian, exists)", ph.phasetype, ph.mkfluid);
+        }
+        let gamma = ph.gamma.filter(|&g| g != 0.0).unwrap_or(c.gamma);
+        let cs = ph.csound.unwrap_or(0.0);
+        let csb = if cs != 0.0 { cs } else { c.cs0 };
+        let hbp = crate::solver::rheology::HbpParams::from_phase(ph)?;
+        phases.push(PhaseConst { mkfluid: ph.mkfluid, rho0: ph.rhop, gamma, b: csb * csb * ph.rhop / gamma, cs, mass: ph.rhop * dpk, hbp });
+    }
+    if phases.len() > u8::MAX as usize {
+        bail!("{file}: {} phases; at most 255 are supported", phases.len());
+    }
+    let mut block_phase = Vec::new();
+    for b in &ps.blocks {
+        if b.kind != BlockKind::Fluid {
+            block_phase.push(None);
+            continue;
+        }
+        let k = phases.iter().position(|ph| ph.mkfluid == b.mktype).ok_or_else(|| {
+            anyhow!("{file}: fluid mkfluid={} (mk {}) has no <phase> in <nnphases>: DualSPHysics stops with \"Fluid particle without phase information\"", b.mktype, b.mk)
+        })?;
+        block_phase.push(Some(k as u8));
+    }
+    let grad = if p.velocity_gradient_type == 2 { VelGrad::Sph } else { VelGrad::Fda };
+    let law = ov.hbp_law.unwrap_or(if p.hbp_law == 2 { HbpLaw::Published } else { HbpLaw::DualSphysics });
+    Ok(Some(MultiPhase { phases, block_phase, grad, visco, law, relaxation_dt: p.relaxation_dt }))
+}
+
 impl fmt::Display for Scene {
     /// What is modelled, one item per line (Run.out).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -408,7 +532,23 @@ impl fmt::Display for Scene {
             Viscosity::Laminar { nu } => ("Laminar", nu),
             Viscosity::LaminarSps { nu } => ("Laminar+SPS", nu),
         };
-        writeln!(f, "Viscosity=\"{vn}\"\n  Visco={vv}\n  ViscoBoundFactor={}", self.visco_bound_factor)?;
+        if let Some(m) = &self.multiphase {
+            writeln!(f, "Rheology=\"NN-MultiPhase\" (DualSPHysics 5.0-NNewtonian)")?;
+            writeln!(f, "  VelocityGradient=\"{}\"", if m.grad == VelGrad::Fda { "FDA approach" } else { "SPH approach" })?;
+            writeln!(f, "  ViscoTreatment=\"{}\"", if m.visco == NnVisco::Morris { "Laminar (Morris) with effective viscosity" } else { "Constitutive equation" })?;
+            writeln!(f, "  HbpLaw=\"{}\"", if m.law == HbpLaw::DualSphysics { "DualSPHysics 5.0-NNewtonian" } else { "published Papanastasiou, shear rate sqrt(2D:D)" })?;
+            writeln!(f, "  RelaxationDt={}", m.relaxation_dt)?;
+            for (k, ph) in m.phases.iter().enumerate() {
+                let h = &ph.hbp;
+                writeln!(
+                    f,
+                    "  Phase {k} (mkfluid {}): rho0={} gamma={} CteB={} cs={} mass={} visco={} tau_yield={} HBP_m={} HBP_n={} tau_max={}",
+                    ph.mkfluid, ph.rho0, ph.gamma, ph.b, ph.cs, ph.mass, h.k, h.tau_y, h.m, h.n, h.tau_max
+                )?;
+            }
+        } else {
+            writeln!(f, "Viscosity=\"{vn}\"\n  Visco={vv}\n  ViscoBoundFactor={}", self.visco_bound_factor)?;
+        }
         let dn = match self.ddt {
             Ddt::None => "None",
             Ddt::Molteni => "Molteni and Colagrossi 2009",

@@ -71,6 +71,9 @@ pub struct Parameters {
     pub rheology_treatment: u32,
     pub velocity_gradient_type: u32,
     pub relaxation_dt: f64,
+    /// rsph extension `HbpLaw`: 1 = DualSPHysics 5.0-NNewtonian's effective viscosity
+    /// (default), 2 = the published Papanastasiou form with γ̇ = sqrt(2 D:D).
+    pub hbp_law: u32,
     /// Every key given in the file, in order, with its raw value (for `rsph info`).
     pub given: Vec<(String, String)>,
     /// Where `<parameters>` is, for the error on a missing required key.
@@ -114,6 +117,7 @@ impl Default for Parameters {
             rheology_treatment: 1,
             velocity_gradient_type: 1,
             relaxation_dt: 0.2,
+            hbp_law: 1,
             given: Vec::new(),
             at: None,
         }
@@ -240,6 +244,7 @@ impl Parameters {
             "rheologytreatment" => self.rheology_treatment = check(cx, c, &key, int(cx)?, 1..=2)?,
             "velocitygradienttype" => self.velocity_gradient_type = check(cx, c, &key, int(cx)?, 1..=2)?,
             "relaxationdt" => self.relaxation_dt = num(cx)?,
+            "hbplaw" => self.hbp_law = check(cx, c, &key, int(cx)?, 1..=2)?,
             k if periodic_key(k).is_some() => {
                 let v = num(cx)?;
                 let (axes, other) = periodic_key(k).unwrap_or_default();

@@ -106,7 +106,7 @@ impl RunOutput {
             pos: snap.pos.clone(),
             vel: snap.vel.clone(),
             rhop: snap.rho.clone(),
-            extra: Vec::new(),
+            extra: nn_arrays(snap),
         };
         if self.save.binx {
             let name = format!("Part_{cpart:04}.bi4");
@@ -160,6 +160,12 @@ impl RunOutput {
             VtkArray::new("Press", VtkData::F32(snap.rho.iter().map(|&r| tait.press(r)).collect())),
             VtkArray::new("Type", VtkData::I16(Self::types(snap, ps).into_iter().map(|t| t as i16).collect())),
         ];
+        let mut arrays = arrays;
+        for a in nn_arrays(snap) {
+            if let crate::io::bi4::ArrayData::Float(v) = a.data {
+                arrays.push(VtkArray::new(&a.name, VtkData::F32(v)));
+            }
+        }
         write_points(self.dir.join("vtks").join(format!("PartVtk_{cpart:04}.vtk")), &pts, &arrays)?;
         Ok(())
     }
@@ -211,3 +217,12 @@ impl RunOutput {
     }
 }
 
+
+/// The rheology arrays of a multiphase run's Part file (names as `post::partvtk::NN_VARS`).
+fn nn_arrays(snap: &Snapshot) -> Vec<bi4::Array> {
+    let Some(nn) = &snap.nn else { return Vec::new() };
+    [("ViscEff", &nn.visc_eff), ("StrainRate", &nn.shear_rate), ("Stress", &nn.stress)]
+        .into_iter()
+        .map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v.clone())))
+        .collect()
+}

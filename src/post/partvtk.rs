@@ -11,6 +11,10 @@
 //!
 //! `Mk` (the `+mk` variable, unsigned_short) is placed after `Type`; the real tool's position for it was
 //! not seen in a real file.
+//!
+//! rsph's multiphase runs also store per-particle rheology arrays in their Part files (DualSPHysics
+//! stores none, see its issues #77, #248, #333); `-vars:+visceff,+strainrate,+stress` writes them
+//! after the others ([`NN_VARS`]).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -25,7 +29,11 @@ use crate::io::partdata::PartData;
 use crate::io::vtk::{write_points, write_vtp, VtkArray, VtkData};
 
 /// Variables PartVTK can write, in output order.
-pub const KNOWN_VARS: [&str; 6] = ["idp", "vel", "rhop", "press", "type", "mk"];
+pub const KNOWN_VARS: [&str; 9] = ["idp", "vel", "rhop", "press", "type", "mk", "visceff", "strainrate", "stress"];
+/// The rheology variables: (variable, Part file array, CSV header). Effective kinematic
+/// viscosity η, shear rate γ̇ = sqrt(2 D:D), shear stress ρ·η·γ̇.
+pub const NN_VARS: [(&str, &str, &str); 3] =
+    [("visceff", "ViscEff", "ViscEff [m^2/s]"), ("strainrate", "StrainRate", "StrainRate [1/s]"), ("stress", "Stress", "Stress [Pa]")];
 /// The preset before `-vars:` is applied (spec §4.4).
 pub const DEFAULT_VARS: [&str; 5] = ["idp", "vel", "rhop", "press", "type"];
 
@@ -91,6 +99,8 @@ pub struct Selection {
     pub press: Vec<f32>,
     pub kind: Vec<Kind>,
     pub mk: Vec<u32>,
+    /// The requested [`NN_VARS`] (array name, values), in that order.
+    pub nn: Vec<(&'static str, Vec<f32>)>,
 }
 
 /// Filters one Part file by type and mk.
@@ -99,6 +109,7 @@ pub fn select(
     cls: &Classifier,
     onlytype: &TypeFilter,
     onlymk: Option<&MkFilter>,
+    vars: &[String],
 ) -> Result<Selection> {
     let h = &part.header;
     if onlymk.is_some() && !cls.has_mk() {
@@ -118,7 +129,9 @@ pub fn select(
         press: Vec::new(),
         kind: Vec::new(),
         mk: Vec::new(),
+        nn: Vec::new(),
     };
+    let mut rows = Vec::new();
     for i in 0..part.npok() {
         let id = part.idp[i];
         let k = cls.kind(id);
@@ -140,6 +153,20 @@ pub fn select(
         s.press.push(press_of(part.rhop[i], h.b, h.rhop0, h.gamma));
         s.kind.push(k);
         s.mk.push(mk.unwrap_or(0));
+        rows.push(i);
+    }
+    for (var, name, _) in NN_VARS {
+        if !vars.iter().any(|v| v == var) {
+            continue;
+        }
+        let a = part.extra.iter().find(|a| a.name == name).ok_or_else(|| {
+            anyhow::anyhow!("-vars:+{var}: the Part file (t={} s) has no {name} array; rsph run writes it for cases with <nnphases>", part.time)
+        })?;
+        let crate::io::bi4::ArrayData::Float(v) = &a.data else { bail!("array {name} is not float") };
+        if v.len() != part.npok() {
+            bail!("array {name} has {} values for {} particles", v.len(), part.npok());
+        }
+        s.nn.push((name, rows.iter().map(|&i| v[i]).collect()));
     }
     Ok(s)
 }
@@ -170,6 +197,9 @@ pub fn arrays(s: &Selection, opt: &Options) -> Vec<VtkArray> {
             "Mk",
             VtkData::U16(s.mk.iter().map(|&m| m as u16).collect()),
         ));
+    }
+    for (name, v) in &s.nn {
+        a.push(VtkArray::new(*name, VtkData::F32(v.clone())));
     }
     a
 }
@@ -211,6 +241,11 @@ pub fn csv_text(s: &Selection, opt: &Options) -> String {
     if opt.has("mk") {
         t.push_str("Mk;");
     }
+    for (name, _) in &s.nn {
+        let head = NN_VARS.iter().find(|v| v.1 == *name).map_or(*name, |v| v.2);
+        t.push_str(head);
+        t.push(';');
+    }
     t.push('\n');
     let f = |t: &mut String, x: f32| {
         t.push_str(&fmt_e(f64::from(x), 15, 7));
@@ -245,6 +280,9 @@ pub fn csv_text(s: &Selection, opt: &Options) -> String {
         if opt.has("mk") {
             let _ = write!(t, "{};", s.mk[i]);
         }
+        for (_, v) in &s.nn {
+            f(&mut t, v[i]);
+        }
         t.push('\n');
     }
     t
@@ -269,6 +307,7 @@ pub fn run(opt: &Options) -> Result<Summary> {
             cls.as_ref().expect("set above"),
             &opt.onlytype,
             opt.onlymk.as_ref(),
+            &opt.vars,
         )?;
         let arr = arrays(&s, opt);
         if let Some(base) = &opt.savevtk {

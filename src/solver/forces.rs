@@ -39,8 +39,12 @@ pub struct Hot {
     pub irho: Vec<f32>,
     pub press: Vec<f32>,
     pub tens: Vec<f32>,
-    /// Laminar+SPS only (fluid group): τ/ρ² of the previous interaction; empty otherwise.
+    /// Laminar+SPS (fluid group): τ/ρ² of the previous interaction; multiphase SPH path with
+    /// the constitutive equation: τ = 2ηD of this interaction; empty otherwise.
     pub tau: Vec<Sym>,
+    /// Multiphase only (fluid group): phase index, and on the SPH path η of this interaction.
+    pub phase: Vec<u8>,
+    pub eta: Vec<f32>,
 }
 
 impl Hot {
@@ -78,6 +82,8 @@ pub struct PairConsts {
 pub struct Counts {
     /// max over pairs of v_ab·r_ab/(r²+η²)
     pub visc_max: f32,
+    /// Multiphase: the largest effective viscosity (m²/s) of the pass (ViscEtaDtMax).
+    pub eta_max: f32,
     /// Pairs inside 2h (real interactions) and pairs whose distance was tested.
     pub real: u64,
     pub checked: u64,
@@ -85,7 +91,7 @@ pub struct Counts {
 
 impl Counts {
     pub fn merge(a: Counts, b: Counts) -> Counts {
-        Counts { visc_max: a.visc_max.max(b.visc_max), real: a.real + b.real, checked: a.checked + b.checked }
+        Counts { visc_max: a.visc_max.max(b.visc_max), eta_max: a.eta_max.max(b.eta_max), real: a.real + b.real, checked: a.checked + b.checked }
     }
 }
 

@@ -15,12 +15,14 @@ pub mod eos;
 pub mod exclusion;
 pub mod forces;
 pub mod kernel;
+pub mod multiphase;
 pub mod periodic;
 pub mod rheology;
 pub mod shifting;
 pub mod sps;
 pub mod symplectic;
 pub mod timestep;
+pub mod velgrad;
 pub mod verlet;
 pub mod viscosity;
 
@@ -29,7 +31,7 @@ use std::time::Instant;
 use anyhow::{bail, Result};
 
 use crate::particles::{BlockKind, ParticleSet};
-use crate::scene::{Ddt, Dim, KernelKind, Scene, ShiftMode, StepAlgorithm, Viscosity};
+use crate::scene::{Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
 use cells::Grid;
 use ddt::{DdtTerm, Fourtakas, Molteni, NoDdt};
 use eos::Tait;
@@ -37,6 +39,7 @@ use exclusion::{Limits, OutParticle, NOT_FINITE};
 use forces::{Counts, GhostGroups, Hot, PairConsts, Terms};
 use periodic::Periodicity;
 use kernel::{Cubic, Kernel, Wendland};
+use multiphase::{NnConsts, NnDdt, Pass1Out, PhaseHot};
 use shifting::{NoShift, Shift, ShiftTerm};
 use sps::{LaminarSps, Sym};
 use timestep::{dt_variable, DtParams};
@@ -65,6 +68,8 @@ pub struct Group {
     /// carried with its particle through the sorts, and the gradient sums of the last one.
     pub tau: Vec<Sym>,
     pub grad: Vec<Sym>,
+    /// Multiphase only (fluid group; empty otherwise): phase index per particle.
+    pub phase: Vec<u8>,
 }
 
 impl Group {
@@ -74,7 +79,9 @@ impl Group {
     pub fn is_empty(&self) -> bool {
         self.pos.is_empty()
     }
-    fn from_set(ps: &ParticleSet, want: impl Fn(BlockKind) -> bool) -> Group {
+    /// The particles of `ps` of the kinds `want` accepts; with `block_phase` (multiphase) each
+    /// gets its block's phase index.
+    fn from_set(ps: &ParticleSet, want: impl Fn(BlockKind) -> bool, block_phase: Option<&[Option<u8>]>) -> Group {
         let mut g = Group::default();
         for i in 0..ps.len() {
             if want(ps.kind_of(i)) {
@@ -82,6 +89,9 @@ impl Group {
                 g.pos.push(ps.pos[i]);
                 g.vel.push(ps.vel[i]);
                 g.rho.push(ps.rhop[i]);
+                if let Some(bp) = block_phase {
+                    g.phase.push(bp[ps.block[i] as usize].unwrap_or(0));
+                }
             }
         }
         g.resize_aux();
@@ -124,6 +134,15 @@ struct Scratch {
     t_f32: Vec<f32>,
     t_u8: Vec<u8>,
     t_sym: Vec<Sym>,
+}
+
+/// The multiphase solver's per-scene state: its constants, the instance chosen for the scene,
+/// the per-phase EOS and the gradient buffer of the SPH path.
+struct Nn {
+    consts: NnConsts,
+    interact: NnInteractFn,
+    taits: Vec<Tait>,
+    grad: Vec<Sym>,
 }
 
 /// Wall-clock time spent per phase, s (Run.out / Run.csv timers).
@@ -241,6 +260,85 @@ fn interact<const D3: bool, K: Kernel, V: ViscoTerm + Make, D: DdtTerm + Make, S
     Counts::merge(cf, cb)
 }
 
+/// One multiphase interaction of the whole system: the instance chosen for the scene.
+type NnInteractFn = fn(&NnConsts, f64, &PairConsts, &Grid, &mut Group, &mut Group, &mut GhostGroups, &mut Vec<Sym>) -> Counts;
+
+fn nn_interact<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
+    nc: &NnConsts,
+    h: f64,
+    pc: &PairConsts,
+    grid: &Grid,
+    fl: &mut Group,
+    bd: &mut Group,
+    gh: &mut GhostGroups,
+    grad: &mut Vec<Sym>,
+) -> Counts {
+    let k = K::new(h, D3);
+    let n = fl.len();
+    if SPH {
+        grad.clear();
+        grad.resize(n, [0.0; 6]);
+    }
+    let out = Pass1Out { ace: &mut fl.ace, ar: &mut fl.ar, shift: &mut fl.shift, grad: if SPH { &mut grad[..] } else { &mut [] } };
+    let mut c = multiphase::pass1::<D3, SPH, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out);
+    if SPH {
+        let hot = &mut fl.hot;
+        hot.eta.resize(n, 0.0);
+        hot.tau.resize(if CONSTEQ { n } else { 0 }, [0.0; 6]);
+        let m = multiphase::particle_eta::<CONSTEQ>(nc, grad, &hot.phase, &mut hot.eta, &mut hot.tau);
+        c.eta_max = c.eta_max.max(m);
+        if !gh.fluid.hot.is_empty() {
+            gh.fluid.refresh_eta_tau(&fl.hot);
+        }
+        multiphase::pass2::<D3, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, &mut fl.ace);
+    }
+    // The wall's continuity is the Newtonian one; DualSPHysics uses MassFluid there for
+    // every phase (InteractionForcesBound_NN_*).
+    let cb = if bd.is_empty() { Counts::default() } else { dbc::bound_continuity::<D3, K>(&k, pc, grid, &bd.hot, &fl.hot, &fl.begin, &gh.fluid, &mut bd.ar) };
+    Counts::merge(c, cb)
+}
+
+fn nn_pick_k<const D3: bool, const SPH: bool, const CONSTEQ: bool>(s: &Scene) -> NnInteractFn {
+    match s.kernel {
+        KernelKind::Wendland => nn_interact::<D3, SPH, CONSTEQ, Wendland>,
+        KernelKind::Cubic => nn_interact::<D3, SPH, CONSTEQ, Cubic>,
+    }
+}
+fn nn_pick_c<const D3: bool, const SPH: bool>(s: &Scene, v: NnVisco) -> NnInteractFn {
+    match v {
+        NnVisco::Morris => nn_pick_k::<D3, SPH, false>(s),
+        NnVisco::ConstEq => nn_pick_k::<D3, SPH, true>(s),
+    }
+}
+fn nn_pick_g<const D3: bool>(s: &Scene, g: VelGrad, v: NnVisco) -> NnInteractFn {
+    match g {
+        VelGrad::Fda => nn_pick_c::<D3, false>(s, v),
+        VelGrad::Sph => nn_pick_c::<D3, true>(s, v),
+    }
+}
+/// Decides, once, which monomorphised multiphase interaction this scene runs.
+fn nn_pick(s: &Scene, g: VelGrad, v: NnVisco) -> NnInteractFn {
+    match s.dim {
+        Dim::D2 => nn_pick_g::<false>(s, g, v),
+        Dim::D3 => nn_pick_g::<true>(s, g, v),
+    }
+}
+
+/// Velocity-gradient diagnostics of the multiphase run (one SPH gradient per particle), for
+/// the Part files: η, the shear rate γ̇ = sqrt(2 D:D) and the shear stress ρ·η·γ̇.
+fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: &Group, bd: &Group, gh: &GhostGroups) -> [Vec<f32>; 3] {
+    let k = K::new(h, D3);
+    let n = fl.len();
+    let (mut ace, mut ar, mut sh, mut grad) = (vec![[0.0f32; 3]; n], vec![0.0f32; n], vec![[0.0f32; 4]; n], vec![[0.0f32; 6]; n]);
+    let out = Pass1Out { ace: &mut ace, ar: &mut ar, shift: &mut sh, grad: &mut grad };
+    multiphase::pass1::<D3, true, false, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out);
+    let mut eta = vec![0.0f32; n];
+    multiphase::particle_eta::<false>(nc, &grad, &fl.hot.phase, &mut eta, &mut []);
+    let gd: Vec<f32> = grad.iter().map(|g| velgrad::shear_rate(&velgrad::sph_strain(g))).collect();
+    let stress: Vec<f32> = (0..n).map(|i| fl.rho[i] * eta[i] * gd[i]).collect();
+    [eta, gd, stress]
+}
+
 fn pick_s<const D3: bool, K: Kernel, V: ViscoTerm + Make, D: DdtTerm + Make>(s: &Scene) -> InteractFn {
     match s.shifting.mode {
         ShiftMode::None => interact::<D3, K, V, D, NoShift>,
@@ -289,6 +387,8 @@ pub struct Solver {
     pub fluid: Group,
     pub bound: Group,
     interact: InteractFn,
+    /// Multiphase scenes only.
+    nn: Option<Nn>,
     tc: TermConsts,
     pc: PairConsts,
     tait: Tait,
@@ -348,7 +448,8 @@ impl Solver {
             visco_fluid: visco as f32,
             visco_bound: (visco * scene.visco_bound_factor) as f32,
         };
-        let dtp = DtParams { h, cs0: scene.cs0, cfl: scene.cfl, dt_min: scene.dt_min, dt_fixed: scene.dt_fixed };
+        let relax = scene.multiphase.as_ref().map_or(0.0, |m| m.relaxation_dt);
+        let dtp = DtParams { h, cs0: scene.cs0, cfl: scene.cfl, dt_min: scene.dt_min, dt_fixed: scene.dt_fixed, relax };
         let limits = Limits {
             min: scene.domain_min,
             max: scene.domain_max,
@@ -360,13 +461,40 @@ impl Solver {
             d3,
             periodic: [0, 1, 2].map(|k| scene.periodic[k].is_some()),
         };
-        let mut fluid = Group::from_set(ps, |k| k == BlockKind::Fluid);
-        if let Viscosity::LaminarSps { .. } = scene.visco {
-            // τ = 0 at the start.
-            fluid.tau = vec![[0.0; 6]; fluid.len()];
-            fluid.grad = vec![[0.0; 6]; fluid.len()];
+        let mp = scene.multiphase.as_ref();
+        let mut fluid = Group::from_set(ps, |k| k == BlockKind::Fluid, mp.map(|m| &m.block_phase[..]));
+        let nn = mp.map(|m| {
+            // DualSPHysics' LoadMultiphaseData: every fluid particle starts at its phase's ρ0.
+            for (r, &k) in fluid.rho.iter_mut().zip(&fluid.phase) {
+                *r = m.phases[k as usize].rho0 as f32;
+            }
+            fluid.rho_m.copy_from_slice(&fluid.rho);
+            let khc = 2.0 * h * scene.ddt_value;
+            let unit = TermConsts { ddt_khc: 1.0, ..tc };
+            let consts = NnConsts {
+                ks2: (4.0 * h * h) as f32,
+                eta2: tc.eta2 as f32,
+                mass_bound: scene.mass_bound as f32,
+                phases: m.phases.iter().map(|ph| PhaseHot { mass: ph.mass as f32, khc: (khc * ph.cs) as f32, hbp: rheology::Hbp32::new(&ph.hbp) }).collect(),
+                ddt: match scene.ddt {
+                    Ddt::None => NnDdt::None,
+                    Ddt::Molteni => NnDdt::Molteni(Molteni::make(&unit)),
+                    Ddt::Fourtakas => NnDdt::Fourtakas(Fourtakas::make(&unit)),
+                    Ddt::FourtakasFull => NnDdt::FourtakasFull(Fourtakas::make(&unit)),
+                },
+                shift: scene.shifting.mode,
+                published: m.law == HbpLaw::Published,
+            };
+            Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::new(ph.b, ph.rho0, ph.gamma)).collect(), grad: Vec::new() }
+        });
+        if nn.is_none() {
+            if let Viscosity::LaminarSps { .. } = scene.visco {
+                // τ = 0 at the start.
+                fluid.tau = vec![[0.0; 6]; fluid.len()];
+                fluid.grad = vec![[0.0; 6]; fluid.len()];
+            }
         }
-        let bound = Group::from_set(ps, |k| k != BlockKind::Fluid);
+        let bound = Group::from_set(ps, |k| k != BlockKind::Fluid, None);
         for g in [&fluid, &bound] {
             for (i, p) in g.pos.iter().enumerate() {
                 if limits.motive(*p, [0.0; 3], scene.rho0 as f32) != 0 {
@@ -376,6 +504,7 @@ impl Solver {
         }
         let mut s = Solver {
             interact: pick(&scene),
+            nn,
             tait: Tait::new(scene.b, scene.rho0, scene.gamma),
             dt_pre: scene.dt_ini,
             scene,
@@ -403,7 +532,7 @@ impl Solver {
         sort_group(&s.search, &mut s.bound, &mut s.scratch, &mut Vec::new());
         s.bound.resize_aux();
         s.bound.hot = Hot::default();
-        build_hot(&s.search, &s.tait, &mut s.bound, s.scene.kernel == KernelKind::Cubic, false);
+        build_hot(&s.search, &s.tait, &[], &mut s.bound, s.scene.kernel == KernelKind::Cubic, false);
         s.divide()?;
         Ok(s)
     }
@@ -416,6 +545,9 @@ impl Solver {
     /// What the scene's interaction instance is, for Run.out.
     pub fn instance_name(&self) -> String {
         let d = if self.scene.dim == Dim::D3 { "3D" } else { "2D" };
+        if let Some(m) = &self.scene.multiphase {
+            return format!("{d} {:?} multiphase {:?} {:?} {:?} DDT {:?} shifting {:?}", self.scene.kernel, m.grad, m.visco, m.law, self.scene.ddt, self.scene.shifting.mode);
+        }
         format!("{d} {:?} {:?} DDT {:?} shifting {:?}", self.scene.kernel, self.scene.visco, self.scene.ddt, self.scene.shifting.mode)
     }
 
@@ -447,8 +579,9 @@ impl Solver {
         sort_group(&self.search, &mut self.fluid, &mut self.scratch, &mut out);
         self.out_pending = out;
         let t1 = Instant::now();
-        self.vel_max = build_hot(&self.search, &self.tait, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, true);
-        build_hot_rho(&self.tait, &mut self.bound, self.scene.kernel == KernelKind::Cubic);
+        let taits = self.nn.as_ref().map_or(&[][..], |n| &n.taits[..]);
+        self.vel_max = build_hot(&self.search, &self.tait, taits, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, true);
+        build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
         if self.periodicity.is_active() {
             self.periodicity.build(&self.search, &self.fluid.pos, &self.fluid.hot, &mut self.ghosts.fluid);
             self.periodicity.build(&self.search, &self.bound.pos, &self.bound.hot, &mut self.ghosts.bound);
@@ -461,7 +594,10 @@ impl Solver {
 
     fn interaction(&mut self) -> Counts {
         let t0 = Instant::now();
-        let c = (self.interact)(&self.tc, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &self.ghosts);
+        let c = match &mut self.nn {
+            Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.grad),
+            None => (self.interact)(&self.tc, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &self.ghosts),
+        };
         self.timers.forces += t0.elapsed().as_secs_f64();
         self.totals.real += c.real;
         self.totals.checked += c.checked;
@@ -474,7 +610,7 @@ impl Solver {
     }
 
     fn dt(&mut self, c: &Counts, modif: &mut u32) -> Result<f64> {
-        let d = dt_variable(&self.dtp, self.ace_max(), self.vel_max, c.visc_max as f64)
+        let d = dt_variable(&self.dtp, self.ace_max(), self.vel_max, c.visc_max as f64, c.eta_max as f64)
             .map_err(|e| anyhow::anyhow!("step {} (t={} s): {e}", self.nstep, self.time))?;
         if d.raised_to_min {
             *modif += 1;
@@ -591,8 +727,10 @@ impl Solver {
                 + g.begin.capacity() * 4
                 + g.hot.x.capacity() * 4 * 9
                 + (g.tau.capacity() + g.grad.capacity() + g.hot.tau.capacity()) * 24
+                + g.phase.capacity() * 2
+                + g.hot.eta.capacity() * 4
         };
-        per(&self.fluid) + per(&self.bound)
+        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.grad.capacity() * 24)
     }
 
     /// Excluded particles since the last call.
@@ -607,6 +745,16 @@ impl Solver {
         order.extend((0..self.bound.len()).map(|i| (self.bound.idp[i], true, i)));
         order.extend((0..self.fluid.len()).map(|i| (self.fluid.idp[i], false, i)));
         order.sort_unstable_by_key(|e| e.0);
+        let fields = self.nn.as_ref().map(|nn| {
+            let d3 = self.scene.dim == Dim::D3;
+            let f = match (d3, self.scene.kernel) {
+                (false, KernelKind::Wendland) => nn_fields::<false, Wendland>,
+                (false, KernelKind::Cubic) => nn_fields::<false, Cubic>,
+                (true, KernelKind::Wendland) => nn_fields::<true, Wendland>,
+                (true, KernelKind::Cubic) => nn_fields::<true, Cubic>,
+            };
+            f(&nn.consts, self.tc.h, &self.search, &self.fluid, &self.bound, &self.ghosts)
+        });
         let mut s = Snapshot::default();
         for (id, b, i) in order {
             let g = if b { &self.bound } else { &self.fluid };
@@ -614,9 +762,27 @@ impl Solver {
             s.pos.push(g.pos[i]);
             s.vel.push(g.vel[i]);
             s.rho.push(g.rho[i]);
+            if let Some(f) = &fields {
+                let nn = s.nn.get_or_insert_with(NnSnapshot::default);
+                let v = |a: &Vec<f32>| if b { 0.0 } else { a[i] };
+                nn.visc_eff.push(v(&f[0]));
+                nn.shear_rate.push(v(&f[1]));
+                nn.stress.push(v(&f[2]));
+            }
         }
         s
     }
+}
+
+/// Per-particle rheology diagnostics of a multiphase run (0 for boundary particles).
+#[derive(Debug, Default, Clone)]
+pub struct NnSnapshot {
+    /// Effective kinematic viscosity η, m²/s (the scene's law with the SPH |D|).
+    pub visc_eff: Vec<f32>,
+    /// Shear rate γ̇ = sqrt(2 D:D), 1/s.
+    pub shear_rate: Vec<f32>,
+    /// Shear stress magnitude ρ·η·γ̇, Pa.
+    pub stress: Vec<f32>,
 }
 
 /// Particles in id order.
@@ -626,6 +792,8 @@ pub struct Snapshot {
     pub pos: Vec<[f64; 3]>,
     pub vel: Vec<[f32; 3]>,
     pub rho: Vec<f32>,
+    /// Multiphase runs only.
+    pub nn: Option<NnSnapshot>,
 }
 
 fn count_used(begin: &[u32]) -> usize {
@@ -653,6 +821,10 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     if sps {
         cells::permute(&mut g.tau, &s.perm, &mut s.t_sym);
     }
+    let phased = !g.phase.is_empty();
+    if phased {
+        cells::permute(&mut g.phase, &s.perm, &mut s.t_u8);
+    }
     for i in keep..g.len() {
         out.push(OutParticle { idp: g.idp[i], pos: g.pos[i], vel: g.vel[i], rho: g.rho[i], motive: g.motive[i] });
     }
@@ -665,6 +837,9 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     g.rho_m.truncate(keep);
     g.motive.truncate(keep);
     g.motive.iter_mut().for_each(|m| *m = 0);
+    if phased {
+        g.phase.truncate(keep);
+    }
     g.ace.resize(keep, [0.0; 3]);
     g.ar.resize(keep, 0.0);
     g.shift.resize(keep, [0.0; 4]);
@@ -674,8 +849,9 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     }
 }
 
-/// Fills the hot copy of a group; returns max |v| when `vel_max` is asked for.
-fn build_hot(grid: &Grid, tait: &Tait, g: &mut Group, tensile: bool, vel_max: bool) -> f64 {
+/// Fills the hot copy of a group; returns max |v| when `vel_max` is asked for. `phase_taits`
+/// (multiphase fluid) gives each phase its EOS; otherwise `tait` is used.
+fn build_hot(grid: &Grid, tait: &Tait, phase_taits: &[Tait], g: &mut Group, tensile: bool, vel_max: bool) -> f64 {
     let n = g.len();
     let o = grid.origin;
     let h = &mut g.hot;
@@ -693,8 +869,10 @@ fn build_hot(grid: &Grid, tait: &Tait, g: &mut Group, tensile: bool, vel_max: bo
     h.vz.extend(g.vel.iter().map(|v| v[2]));
     h.tau.clear();
     h.tau.extend_from_slice(&g.tau);
+    h.phase.clear();
+    h.phase.extend_from_slice(&g.phase);
     debug_assert_eq!(h.x.len(), n);
-    build_hot_rho(tait, g, tensile);
+    build_hot_rho(tait, phase_taits, g, tensile);
     if vel_max {
         let m = g.vel.iter().map(|v| v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).fold(0.0f32, f32::max);
         (m as f64).sqrt()
@@ -704,14 +882,19 @@ fn build_hot(grid: &Grid, tait: &Tait, g: &mut Group, tensile: bool, vel_max: bo
 }
 
 /// Density, EOS pressure and tensile term of the hot copy.
-fn build_hot_rho(tait: &Tait, g: &mut Group, tensile: bool) {
+fn build_hot_rho(tait: &Tait, phase_taits: &[Tait], g: &mut Group, tensile: bool) {
     let h = &mut g.hot;
     h.rho.clear();
     h.rho.extend_from_slice(&g.rho);
     h.irho.clear();
     h.irho.extend(g.rho.iter().map(|&r| 1.0 / r));
     h.press.clear();
-    h.press.extend(g.rho.iter().map(|&r| tait.press(r)));
+    if phase_taits.is_empty() {
+        h.press.extend(g.rho.iter().map(|&r| tait.press(r)));
+    } else {
+        // Multiphase (spec §2.2): each fluid particle's phase EOS.
+        h.press.extend(g.rho.iter().zip(&g.phase).map(|(&r, &k)| phase_taits[k as usize].press(r)));
+    }
     h.tens.clear();
     if tensile {
         h.tens.extend(h.press.iter().zip(&g.rho).map(|(&p, &r)| kernel::tensil_r(p, r)));

@@ -97,6 +97,7 @@ impl Periodicity {
         let h = &mut g.hot;
         let tens = !hot.tens.is_empty();
         let tau = !hot.tau.is_empty();
+        let phase = !hot.phase.is_empty();
         *h = Hot::default();
         for &q in &g.perm {
             let p = g.pos[q as usize];
@@ -114,6 +115,28 @@ impl Periodicity {
                 h.tens.push(hot.tens[s]);
             }
             if tau {
+                h.tau.push(hot.tau[s]);
+            }
+            if phase {
+                h.phase.push(hot.phase[s]);
+            }
+        }
+    }
+}
+
+impl Ghosts {
+    /// Copies η and τ, computed after the ghosts were built (multiphase SPH path), from the
+    /// particles they copy.
+    pub fn refresh_eta_tau(&mut self, hot: &Hot) {
+        let h = &mut self.hot;
+        h.eta.clear();
+        h.tau.clear();
+        for &q in &self.perm {
+            let s = self.src[q as usize] as usize;
+            if !hot.eta.is_empty() {
+                h.eta.push(hot.eta[s]);
+            }
+            if !hot.tau.is_empty() {
                 h.tau.push(hot.tau[s]);
             }
         }

@@ -1,5 +1,5 @@
 //! Herschel-Bulkley-Papanastasiou (HBP) effective viscosity, **kinematic** (m²/s), as pure
-//! functions. Nothing in the solver calls these yet.
+//! functions: f64 for tools and tests, [`Hbp32`] for the solver's pair loop.
 //!
 //! # The published law
 //! Papanastasiou, T. C. (1987), "Flows of materials with yield", J. Rheol. 31(5):385–404,
@@ -119,6 +119,69 @@ pub fn eta_published(gamma_dot: f64, p: &HbpParams) -> f64 {
     yield_term + p.k * g.powf(p.n - 1.0)
 }
 
+/// One phase's parameters in f32, for the interaction loops ([`eta_dualsphysics`] and
+/// [`eta_published`] are the reference they are tested against).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hbp32 {
+    pub k: f32,
+    pub tau_y: f32,
+    pub m: f32,
+    pub n: f32,
+    pub tau_max: f32,
+    pub bi_multi: f32,
+}
+
+impl Hbp32 {
+    pub fn new(p: &HbpParams) -> Hbp32 {
+        Hbp32 { k: p.k as f32, tau_y: p.tau_y as f32, m: p.m as f32, n: p.n as f32, tau_max: p.tau_max as f32, bi_multi: p.bi_multi as f32 }
+    }
+
+    /// K·x^(n−1); n = 1 (Newtonian and Bingham) costs no powf.
+    #[inline(always)]
+    fn power_law(&self, x: f32) -> f32 {
+        if self.n == 1.0 {
+            self.k
+        } else {
+            self.k * x.powf(self.n - 1.0)
+        }
+    }
+
+    /// DualSPHysics' `GetEta_Effective` with K, τ_y, m, n of `self` (the neighbour's phase on
+    /// the FDA path) and τ_max, Bi of `own` (particle a's phase), as the code mixes them.
+    #[inline(always)]
+    pub fn eta_dsph(&self, d: f32, own: &Hbp32) -> f32 {
+        const FLOOR: f32 = 1e-18;
+        let d = d.max(FLOOR);
+        let at_floor = d == FLOOR;
+        let has_max = own.tau_max != 0.0;
+        let bi_reg = has_max && d <= own.tau_max / (2.0 * own.bi_multi * self.k);
+        let mu_y = if bi_reg {
+            own.bi_multi * self.k
+        } else {
+            (if has_max { own.tau_max } else { self.tau_y }) / (2.0 * d)
+        };
+        let mu_pap = mu_y * (1.0 - (-self.m * d).exp());
+        let cap = mu_pap > self.m * self.tau_y || at_floor;
+        let term1 = if has_max {
+            mu_y
+        } else if cap {
+            self.m * self.tau_y
+        } else {
+            mu_pap
+        };
+        let term2 = if bi_reg || cap { self.k } else { self.power_law(d) };
+        term1 + term2
+    }
+
+    /// The published law at shear rate `gd` = sqrt(2 D:D) (floored as in [`eta_published`]).
+    #[inline(always)]
+    pub fn eta_published(&self, gd: f32) -> f32 {
+        let g = gd.max(GAMMA_DOT_FLOOR as f32);
+        let yield_term = self.tau_y * -(-self.m * g).exp_m1() / g;
+        yield_term + self.power_law(g)
+    }
+}
+
 /// Parameters that make [`eta_dualsphysics`] on the SPH gradient path (|D| = γ̇/2) equal the
 /// published law with `p`: τ_y' = τ_y, m' = 2m, K' = K·2^(n−1). τ_max and Bi are copied.
 pub fn published_equivalent(p: &HbpParams) -> HbpParams {
@@ -198,6 +261,25 @@ mod tests {
         // Above it: τ_max/(2|D|) + K|D|^(n−1).
         let d = 2.0 * thr;
         assert!(rel(eta_dualsphysics(d, &p), p.tau_max / (2.0 * d) + p.k * d.powf(p.n - 1.0)) < 1e-12);
+    }
+
+    #[test]
+    fn f32_forms_follow_the_f64_reference() {
+        let cases = [hbp(0.1, 0.04, 10.0, 1.0), hbp(0.02, 3.0, 50.0, 0.6), hbp(0.5, 0.0, 1.0, 1.4), HbpParams { k: 0.01, tau_y: 1.0, m: 20.0, n: 0.7, tau_max: 4.0, bi_multi: 50.0 }];
+        let mut worst = 0.0f64;
+        for p in &cases {
+            let q = Hbp32::new(p);
+            for d in sweep().chain([0.0]) {
+                let a = eta_dualsphysics(d, p);
+                let b = q.eta_dsph(d as f32, &q) as f64;
+                worst = worst.max(rel(b, a));
+                assert!(rel(b, a) < 2e-5, "{p:?} d={d}: {b} vs {a}");
+                let a = eta_published(d, p);
+                let b = q.eta_published(d as f32) as f64;
+                assert!(rel(b, a) < 2e-5, "published {p:?} gd={d}: {b} vs {a}");
+            }
+        }
+        println!("f32 effective viscosity: worst relative difference to f64 {worst:.2e}");
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! "Solitary waves on a Cretan beach", J. Waterw. Port Coast. Ocean Eng. 125 (1999) 145–155:
 //! dt1 = sqrt(h/AceMax) (force condition), dt2 = h/(max(cs0, 10·VelMax) + h·ViscDtMax)
 //! (CFL + viscous condition), dt = CFL·min(dt1, dt2), then DtFixed, then raised to DtMin.
+//! The multiphase solver adds dt3 = h²/(η_max·λ) (spec §2.5; λ = RelaxationDt divides).
 
 #[derive(Debug, Clone, Copy)]
 pub struct DtParams {
@@ -10,6 +11,8 @@ pub struct DtParams {
     pub cfl: f64,
     pub dt_min: f64,
     pub dt_fixed: Option<f64>,
+    /// RelaxationDt λ of the viscous limit dt3; 0 without phases (no dt3).
+    pub relax: f64,
 }
 
 /// The result of one dt evaluation: the step and whether DtMin replaced it.
@@ -19,13 +22,14 @@ pub struct Dt {
     pub raised_to_min: bool,
 }
 
-pub fn dt_variable(p: &DtParams, ace_max: f64, vel_max: f64, visc_dt_max: f64) -> Result<Dt, String> {
-    if !(ace_max.is_finite() && vel_max.is_finite() && visc_dt_max.is_finite()) {
-        return Err(format!("non-finite dt inputs: AceMax={ace_max}, VelMax={vel_max}, ViscDtMax={visc_dt_max}"));
+pub fn dt_variable(p: &DtParams, ace_max: f64, vel_max: f64, visc_dt_max: f64, eta_max: f64) -> Result<Dt, String> {
+    if !(ace_max.is_finite() && vel_max.is_finite() && visc_dt_max.is_finite() && eta_max.is_finite()) {
+        return Err(format!("non-finite dt inputs: AceMax={ace_max}, VelMax={vel_max}, ViscDtMax={visc_dt_max}, ViscEtaDtMax={eta_max}"));
     }
     let dt1 = if ace_max > 0.0 { (p.h / ace_max).sqrt() } else { f64::MAX };
     let dt2 = p.h / (p.cs0.max(vel_max * 10.0) + p.h * visc_dt_max);
-    let mut dt = p.cfl * dt1.min(dt2);
+    let dt3 = if p.relax > 0.0 && eta_max > 0.0 { p.h * p.h / (eta_max * p.relax) } else { f64::MAX };
+    let mut dt = p.cfl * dt1.min(dt2).min(dt3);
     if let Some(f) = p.dt_fixed {
         dt = f;
     }
@@ -43,14 +47,24 @@ mod tests {
     use super::*;
     #[test]
     fn dt_rules() {
-        let p = DtParams { h: 0.0141421, cs0: 88.367, cfl: 0.2, dt_min: 8.0e-6, dt_fixed: None };
-        let d = dt_variable(&p, 0.0, 0.0, 0.0).unwrap();
+        let p = DtParams { h: 0.0141421, cs0: 88.367, cfl: 0.2, dt_min: 8.0e-6, dt_fixed: None, relax: 0.0 };
+        let d = dt_variable(&p, 0.0, 0.0, 0.0, 0.0).unwrap();
         println!("still fluid: dt {:.6e} (CFL·h/cs0 = {:.6e})", d.dt, 0.2 * 0.0141421 / 88.367);
         assert!((d.dt - 0.2 * 0.0141421 / 88.367).abs() < 1e-12);
-        let d = dt_variable(&p, 1e9, 0.0, 0.0).unwrap();
+        let d = dt_variable(&p, 1e9, 0.0, 0.0, 0.0).unwrap();
         assert!(d.raised_to_min && d.dt == 8.0e-6);
-        let d = dt_variable(&DtParams { dt_fixed: Some(1e-5), ..p }, 1.0, 1.0, 1.0).unwrap();
+        let d = dt_variable(&DtParams { dt_fixed: Some(1e-5), ..p }, 1.0, 1.0, 1.0, 0.0).unwrap();
         assert_eq!(d.dt, 1e-5);
-        assert!(dt_variable(&p, f64::NAN, 0.0, 0.0).is_err() && dt_variable(&p, 0.0, f64::INFINITY, 0.0).is_err());
+        assert!(dt_variable(&p, f64::NAN, 0.0, 0.0, 0.0).is_err() && dt_variable(&p, 0.0, f64::INFINITY, 0.0, 0.0).is_err());
+        // Without phases η_max is ignored; with λ it limits: CFL·h²/(η·λ).
+        assert_eq!(dt_variable(&p, 0.0, 0.0, 0.0, 41.0).unwrap().dt, d_still(&p));
+        let q = DtParams { relax: 0.2, dt_min: 0.0, ..p };
+        let d = dt_variable(&q, 0.0, 0.0, 0.0, 41.0).unwrap();
+        println!("viscous limit: dt {:.6e} (CFL·h²/(41·0.2) = {:.6e})", d.dt, 0.2 * 0.0141421f64.powi(2) / (41.0 * 0.2));
+        assert!(!d.raised_to_min && (d.dt - 0.2 * 0.0141421f64.powi(2) / (41.0 * 0.2)).abs() < 1e-15);
+    }
+
+    fn d_still(p: &DtParams) -> f64 {
+        p.cfl * p.h / p.cs0
     }
 }
