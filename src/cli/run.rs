@@ -9,7 +9,7 @@ use std::sync::Arc;
 use anyhow::{anyhow, bail, Context, Result};
 
 use crate::runner::{self, RunOptions};
-use crate::scene::{load_input, KernelKind, Overrides, Scene, ShiftMode, StepAlgorithm, Viscosity};
+use crate::scene::{HbpLaw, load_input, KernelKind, Overrides, Scene, ShiftMode, StepAlgorithm, Viscosity};
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
@@ -62,6 +62,11 @@ pub struct Args {
     /// Shifting: none, nobound, nofixed, full (or 0..3).
     #[arg(long)]
     pub shifting: Option<String>,
+    /// Effective-viscosity law of a case with <nnphases>: `dsph` (DualSPHysics 5.0-NNewtonian, the
+    /// default) or `published` (Papanastasiou with the shear rate sqrt(2 D:D)); also the
+    /// execution parameter `HbpLaw` (1, 2).
+    #[arg(long, value_name = "dsph|published")]
+    pub hbplaw: Option<String>,
     /// Density limits for exclusion, `min:max`.
     #[arg(long)]
     pub rhopout: Option<String>,
@@ -133,6 +138,13 @@ impl Args {
                 "nofixed" | "2" => ShiftMode::IgnoreFixed,
                 "full" | "3" => ShiftMode::Full,
                 other => bail!("-shifting:{other}: use none, nobound, nofixed or full"),
+            });
+        }
+        if let Some(l) = &self.hbplaw {
+            o.hbp_law = Some(match l.to_ascii_lowercase().as_str() {
+                "dsph" | "dualsphysics" | "1" => HbpLaw::DualSphysics,
+                "published" | "papanastasiou" | "2" => HbpLaw::Published,
+                other => bail!("-hbplaw:{other}: use dsph or published"),
             });
         }
         if let Some(r) = &self.rhopout {

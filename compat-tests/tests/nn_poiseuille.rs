@@ -1,0 +1,269 @@
+//! The non-Newtonian multiphase solver on plane Poiseuille channels (g = 0.1 m/s² along x,
+//! periodic in x, DBC walls, dp = 0.025), all built from DualSPHysics' own
+//! `CasePoiseuilleNN_Def.xml` (05_Poiseuille of the 5.0-NNewtonian examples):
+//!
+//! - the two-layer Newtonian + Bingham case as shipped, against the real DualSPHysics
+//!   v5.0-NNewtonian run in `refdata/dsph-runs/nn_poiseuille` (every saved time) and, at steady
+//!   state, against the analytic two-layer profile;
+//! - the same channel with both phases Newtonian, against the analytic start-up flow;
+//! - single-phase Bingham channels (τ_y/ρ = 0.02, 0.04, m = 100) with the SPH velocity gradient,
+//!   DualSPHysics' law and the published law, against the analytic Bingham profile;
+//! - the channel DualSPHysics users report as 12% off (τ_y/ρ = 0.03, m = 100, no shifting).
+//!
+//! Where the wall is: DBC's no-slip term mirrors a fluid particle's velocity at each boundary
+//! neighbour (v_ab = 2v_a), so u = 0 halfway between the first fluid row (z = dp) and the
+//! first boundary row (z = 0), i.e. about z = dp/2 and 1 − dp/2, not at the boundary particles.
+//! The Newtonian test fits the wall position to the start-up solution and finds 0.40–0.46 dp
+//! ([`WALL_DP`]); every analytic profile here uses that measured wall.
+
+use compat_tests::channel::{binned_profile, newtonian_transient, read_table, rel_l2, steady_layers, Layer};
+use compat_tests::shared_or_skip;
+use rsph::particles::BlockKind;
+use rsph::scene::{load_input, HbpLaw, Overrides, Scene, ShiftMode};
+use rsph::solver::Solver;
+
+const DP: f64 = 0.025;
+const G: f64 = 0.1;
+const NU: f64 = 0.1;
+/// Effective no-slip wall, in dp from the first boundary row into the fluid, as measured by
+/// [`newtonian_channel_start_up`] (which checks that its fit stays within 0.05 dp of it).
+const WALL_DP: f64 = 0.40;
+
+fn walls() -> (f64, f64) {
+    (WALL_DP * DP, 1.0 - WALL_DP * DP)
+}
+
+/// The shipped case text (CRLF normalised), or None (skip) without ../shared.
+fn case_text() -> Option<String> {
+    let dir = shared_or_skip("refdata/dsph-runs/nn_poiseuille")?;
+    Some(std::fs::read_to_string(dir.join("CasePoiseuilleNN_Def.xml")).expect("case").replace("\r\n", "\n"))
+}
+
+/// A channel with both phases given (τ_y/ρ, HBP_m) and VelocityGradientType `grad`.
+fn variant(text: &str, tau_y: f64, m: f64, grad: u32) -> String {
+    text.replace("<tau_yield value=\"0.000\"", &format!("<tau_yield value=\"{tau_y}\""))
+        .replace("<tau_yield value=\"0.04\"", &format!("<tau_yield value=\"{tau_y}\""))
+        .replace("<HBP_m value=\"1\"", &format!("<HBP_m value=\"{m}\""))
+        .replace("<HBP_m value=\"10\"", &format!("<HBP_m value=\"{m}\""))
+        .replace("key=\"VelocityGradientType\" value=\"1\"", &format!("key=\"VelocityGradientType\" value=\"{grad}\""))
+}
+
+struct Run {
+    /// (time, profile of all fluid, profile per fluid mk)
+    snaps: Vec<(f64, Vec<(f64, f64)>, Vec<(u16, Vec<(f64, f64)>)>)>,
+    steps: u64,
+    wall: f64,
+}
+
+/// Runs a case text to each of `times` (stopping at the first step at or past each).
+fn run(name: &str, text: &str, ov: Overrides, times: &[f64]) -> Run {
+    let dir = std::env::temp_dir().join(format!("rsph-nnp-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch");
+    let path = dir.join(format!("{name}_Def.xml"));
+    std::fs::write(&path, text).expect("write case");
+    let input = load_input(&path).expect("case loads");
+    let ov = Overrides { tmax: times.last().copied(), ..ov };
+    let scene = Scene::new(&input.case, &input.constants, &input.particles, &ov).expect("scene");
+    assert!(scene.multiphase.is_some(), "the channel runs the multiphase solver");
+    let blocks: Vec<(u16, std::ops::Range<u32>)> =
+        input.particles.blocks.iter().filter(|b| b.kind == BlockKind::Fluid).map(|b| (b.mk, b.begin as u32..(b.begin + b.count) as u32)).collect();
+    let all = blocks.iter().map(|b| b.1.start).min().expect("fluid")..blocks.iter().map(|b| b.1.end).max().expect("fluid");
+    let t0 = std::time::Instant::now();
+    let mut s = Solver::new(scene, &input.particles).expect("solver");
+    let nf = s.fluid.len();
+    let mut snaps = Vec::new();
+    for &t in times {
+        while s.time < t - 1e-9 {
+            s.step().expect("step");
+        }
+        let per = blocks.iter().map(|(mk, r)| (*mk, binned_profile(&s, DP, r.clone()))).collect();
+        snaps.push((s.time, binned_profile(&s, DP, all.clone()), per));
+    }
+    assert_eq!(s.fluid.len(), nf, "fluid particles lost");
+    println!("{name}: {} steps to t = {:.4} s in {:.1} s wall ({})", s.nstep, s.time, t0.elapsed().as_secs_f64(), s.instance_name());
+    Run { snaps, steps: s.nstep, wall: t0.elapsed().as_secs_f64() }
+}
+
+/// DualSPHysics' profile rows (mk, z, u) at the saved time nearest `t`.
+fn dsph_profile(t: f64) -> Option<(f64, Vec<(u16, f64, f64)>)> {
+    let dir = shared_or_skip("refdata/dsph-runs/nn_poiseuille")?;
+    let text = std::fs::read_to_string(dir.join("post/velocity_profile.csv")).expect("profile csv");
+    let rows: Vec<(f64, u16, f64, f64)> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<&str> = l.split(';').collect();
+            Some((v[0].parse().ok()?, v[1].parse().ok()?, v[2].parse().ok()?, v[3].parse().ok()?))
+        })
+        .collect();
+    let tt = rows.iter().map(|r| r.0).min_by(|a, b| (a - t).abs().total_cmp(&(b - t).abs()))?;
+    Some((tt, rows.iter().filter(|r| r.0 == tt).map(|r| (r.1, r.2, r.3)).collect()))
+}
+
+/// Largest |u_rsph − u_dsph| over the bins of both layers, and DualSPHysics' peak velocity.
+fn compare_with_dsph(run: &Run) -> Vec<(f64, f64, f64)> {
+    let mut out = Vec::new();
+    for (t, _, per) in &run.snaps {
+        let (tt, rows) = dsph_profile(*t).expect("reference");
+        assert!((tt - t).abs() < 1e-3, "no DualSPHysics profile at t={t} (nearest {tt})");
+        let peak = rows.iter().map(|r| r.2.abs()).fold(0.0, f64::max);
+        let mut worst = 0.0f64;
+        let mut n = 0;
+        for (mk, z, u) in &rows {
+            let prof = &per.iter().find(|p| p.0 == *mk).expect("mk").1;
+            let ours = prof.iter().find(|p| (p.0 - z).abs() < 1e-6).map(|p| p.1).expect("bin");
+            worst = worst.max((ours - u).abs());
+            n += 1;
+        }
+        assert!(n >= 39, "only {n} bins compared at t={t}");
+        println!("  t = {t:.6} s (DualSPHysics {tt:.6}): max |du| = {worst:.3e} m/s = {:.4}% of the peak {peak:.5} m/s over {n} bins", 100.0 * worst / peak);
+        out.push((*t, worst, peak));
+    }
+    out
+}
+
+#[test]
+fn two_layer_case_matches_dualsphysics_at_1s() {
+    let Some(text) = case_text() else { return };
+    let r = run("twolayer1", &text, Overrides::default(), &[1.000223]);
+    for (t, worst, peak) in compare_with_dsph(&r) {
+        assert!(worst < 0.05 * peak, "t={t}: {worst} vs peak {peak}");
+    }
+}
+
+#[test]
+#[ignore = "runs the two-layer case to 5 s (about 2 minutes)"]
+fn two_layer_case_matches_dualsphysics_to_5s() {
+    let Some(text) = case_text() else { return };
+    let times = [1.000223, 2.0, 3.0, 4.0, 5.0];
+    let r = run("twolayer5", &text, Overrides::default(), &times);
+    for (t, worst, peak) in compare_with_dsph(&r) {
+        assert!(worst < 0.05 * peak, "t={t}: {worst} vs peak {peak}");
+    }
+}
+
+/// The steady two-layer profile: the analytic one of the shared table (walls at z = 0 and 1)
+/// is reproduced by [`steady_layers`] first; then the run against the analytic profile for the
+/// DBC wall.
+#[test]
+#[ignore = "runs the two-layer case to steady state, 20 s (about 8 minutes)"]
+fn two_layer_steady_state_matches_analytic() {
+    let Some(text) = case_text() else { return };
+    let Some(dir) = shared_or_skip("refdata/analytic") else { return };
+    let (_, rows) = read_table(&dir.join("poiseuille_twolayer_newtonian_bingham_g0.1.csv")).expect("table");
+    let layers = |zi: f64| [Layer { z_top: zi, nu: NU, tau_y: 0.0 }, Layer { z_top: 2.0, nu: NU, tau_y: 0.04 }];
+    let zs: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let mine = steady_layers(&layers(0.5), G, 0.0, 1.0, &zs);
+    let dev = rows.iter().zip(&mine).map(|(r, m)| (r[1] - m).abs()).fold(0.0, f64::max);
+    println!("analytic two-layer (walls 0, 1): max |table - steady_layers| = {dev:.2e} m/s");
+    assert!(dev < 2e-4, "{dev}");
+
+    let r = run("twolayer20", &text, Overrides::default(), &[16.0, 20.0]);
+    let (t, prof, _) = &r.snaps[1];
+    let (_, prev, _) = &r.snaps[0];
+    let drift = prof.iter().zip(prev).map(|(a, b)| (a.1 - b.1).abs()).fold(0.0, f64::max);
+    // The layers meet halfway between the last lower and the first upper row (z = 0.5 ± dp/2).
+    let (zw0, zw1) = walls();
+    let z: Vec<f64> = prof.iter().map(|p| p.0).collect();
+    let u: Vec<f64> = prof.iter().map(|p| p.1).collect();
+    let an = steady_layers(&layers(0.5 - DP / 2.0), G, zw0, zw1, &z);
+    let table = steady_layers(&layers(0.5), G, 0.0, 1.0, &z);
+    let peak = an.iter().copied().fold(0.0, f64::max);
+    let worst = u.iter().zip(&an).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    println!(
+        "t = {t:.2} s (change over the last 4 s {drift:.2e} m/s): max |u - analytic| = {worst:.3e} m/s = {:.2}% of the peak {peak:.4} (walls at {zw0:.4}/{zw1:.4}); L2 {:.4}; against the table's walls at 0/1: L2 {:.4}",
+        100.0 * worst / peak,
+        rel_l2(&u, &an),
+        rel_l2(&u, &table)
+    );
+    assert!(worst < 0.05 * peak);
+}
+
+/// Both phases Newtonian (ν = 0.1): the start-up flow at 1 s and 5 s against the series
+/// solution; the wall position is fitted at 5 s and must agree with [`WALL_DP`].
+#[test]
+#[ignore = "runs the Newtonian channel to 5 s (about 2 minutes)"]
+fn newtonian_channel_start_up() {
+    let Some(text) = case_text() else { return };
+    let r = run("newtonian", &variant(&text, 0.0, 1.0, 1), Overrides::default(), &[1.000223, 5.0]);
+    let l2_at = |i: usize, zw0: f64, zw1: f64| {
+        let (t, prof, _) = &r.snaps[i];
+        let u: Vec<f64> = prof.iter().map(|p| p.1).collect();
+        let a: Vec<f64> = prof.iter().map(|p| newtonian_transient(p.0, *t, G, NU, zw0, zw1)).collect();
+        rel_l2(&u, &a)
+    };
+    // Fit: the symmetric wall offset (in dp) that minimises the L2 error at 5 s.
+    let fit = (0..=1000).map(|k| -0.5 + k as f64 * 0.0015).min_by(|&a, &b| l2_at(1, a * DP, 1.0 - a * DP).total_cmp(&l2_at(1, b * DP, 1.0 - b * DP))).expect("fit");
+    let (zw0, zw1) = walls();
+    for i in 0..2 {
+        println!(
+            "t = {:.3} s: L2 {:.4} with the DBC wall at {WALL_DP} dp, {:.4} with walls at the boundary particles (z = 0, 1), {:.4} at the mirror plane dp/2",
+            r.snaps[i].0,
+            l2_at(i, zw0, zw1),
+            l2_at(i, 0.0, 1.0),
+            l2_at(i, 0.5 * DP, 1.0 - 0.5 * DP)
+        );
+    }
+    println!("fitted no-slip wall at t = 5 s: {fit:.3} dp from the first boundary row into the fluid");
+    assert!((fit - WALL_DP).abs() < 0.05, "fitted wall {fit} dp");
+    assert!(l2_at(0, zw0, zw1) < 0.02 && l2_at(1, zw0, zw1) < 0.02);
+}
+
+/// Plug velocity (the maximum) and the RMS of the bins relative to it.
+fn bingham_errors(prof: &[(f64, f64)], tau_y: f64, zw0: f64, zw1: f64) -> (f64, f64) {
+    let z: Vec<f64> = prof.iter().map(|p| p.0).collect();
+    let an = steady_layers(&[Layer { z_top: 2.0, nu: NU, tau_y }], G, zw0, zw1, &z);
+    let plug = an.iter().copied().fold(0.0, f64::max);
+    let ours = prof.iter().map(|p| p.1).fold(0.0, f64::max);
+    let rms = (prof.iter().zip(&an).map(|(p, a)| (p.1 - a).powi(2)).sum::<f64>() / an.len() as f64).sqrt();
+    (rms / plug, (ours - plug) / plug)
+}
+
+#[test]
+#[ignore = "four Bingham channels to 5 s (about 20 minutes)"]
+fn bingham_plug_flow_sph_gradient_both_laws() {
+    let Some(text) = case_text() else { return };
+    let (zw0, zw1) = walls();
+    for tau_y in [0.02, 0.04] {
+        for law in [HbpLaw::DualSphysics, HbpLaw::Published] {
+            let name = format!("bingham{tau_y}{law:?}");
+            let r = run(&name, &variant(&text, tau_y, 100.0, 2), Overrides { hbp_law: Some(law), ..Default::default() }, &[4.0, 5.0]);
+            let (t, prof, _) = &r.snaps[1];
+            let drift = prof.iter().zip(&r.snaps[0].1).map(|(a, b)| (a.1 - b.1).abs()).fold(0.0, f64::max);
+            let (rms, plug) = bingham_errors(prof, tau_y, zw0, zw1);
+            let (rms01, plug01) = bingham_errors(prof, tau_y, 0.0, 1.0);
+            println!(
+                "tau_y/rho {tau_y}, {law:?}, SPH gradient, t = {t:.2} s ({} steps, {:.0} s; change over the last 1 s {drift:.1e} m/s): RMS {:.2}% and plug {:+.2}% against the analytic profile for the DBC wall; {:.2}% / {:+.2}% against walls at 0 and 1",
+                r.steps,
+                r.wall,
+                100.0 * rms,
+                100.0 * plug,
+                100.0 * rms01,
+                100.0 * plug01
+            );
+            assert!(rms < 0.05 && plug.abs() < 0.05, "{name}: RMS {rms}, plug {plug}");
+        }
+    }
+}
+
+/// The channel DualSPHysics v5.0-NNewtonian is reported 12% (RMS) and 13% (plug) off on, with
+/// its default FDA gradient, against the table's walls at 0 and 1; and the published law.
+#[test]
+#[ignore = "two Bingham channels to 5 s (about 10 minutes)"]
+fn bingham_dualsphysics_discrepancy() {
+    let Some(text) = case_text() else { return };
+    let (zw0, zw1) = walls();
+    let no_shift = || Overrides { shifting: Some(ShiftMode::None), ..Default::default() };
+    let fda = run("dsph003", &variant(&text, 0.03, 100.0, 1), no_shift(), &[5.0]);
+    let publ = run("pub003", &variant(&text, 0.03, 100.0, 2), Overrides { hbp_law: Some(HbpLaw::Published), ..no_shift() }, &[5.0]);
+    let mut errs = Vec::new();
+    for (name, r) in [("DualSPHysics form, FDA gradient", &fda), ("published form, SPH gradient", &publ)] {
+        let prof = &r.snaps[0].1;
+        let (rms01, plug01) = bingham_errors(prof, 0.03, 0.0, 1.0);
+        let (rms, plug) = bingham_errors(prof, 0.03, zw0, zw1);
+        println!("tau_y/rho 0.03, m 100, no shifting, {name}: vs walls 0/1 RMS {:.2}% plug {:+.2}%; vs the DBC wall RMS {:.2}% plug {:+.2}%", 100.0 * rms01, 100.0 * plug01, 100.0 * rms, 100.0 * plug);
+        errs.push((rms, plug));
+    }
+    assert!(errs[1].0 < errs[0].0 && errs[1].1.abs() < errs[0].1.abs(), "the published form is not better: {errs:?}");
+    assert!(errs[1].0 < 0.05 && errs[1].1.abs() < 0.05);
+}
