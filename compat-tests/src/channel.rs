@@ -6,26 +6,56 @@
 use rsph::solver::Solver;
 
 /// One fluid layer, from the previous layer's top (or the lower wall) up to `z_top`: plastic
-/// (or Newtonian) kinematic viscosity `nu` and specific yield stress `tau_y` (0: Newtonian).
+/// (or Newtonian) kinematic viscosity `nu` and specific yield stress `tau_y` (0: Newtonian);
+/// with `m` > 0 the regularised (Papanastasiou) law τ/ρ = τ_y(1 − e^(−mγ̇)) + ν·γ̇ instead of
+/// the ideal Bingham one.
 #[derive(Debug, Clone, Copy)]
 pub struct Layer {
     pub z_top: f64,
     pub nu: f64,
     pub tau_y: f64,
+    pub m: f64,
 }
 
-/// u(z) of the steady ideal Bingham/Newtonian layered channel at the points `zs`. The shear
-/// stress is linear, τ/ρ = g·(zc − z); zc (the zero-stress plane) is found by bisection so
-/// that u = 0 at both walls; the velocity is integrated from the lower wall,
-/// du/dz = sign(τ)·max(|τ| − τ_y, 0)/ν (a plug where |τ| ≤ τ_y).
+impl Layer {
+    pub fn bingham(z_top: f64, nu: f64, tau_y: f64) -> Layer {
+        Layer { z_top, nu, tau_y, m: 0.0 }
+    }
+    /// The shear rate at specific shear stress |τ| (≥ 0).
+    fn rate(&self, tau: f64) -> f64 {
+        if self.m == 0.0 {
+            return (tau - self.tau_y).max(0.0) / self.nu;
+        }
+        // τ_y(1 − e^(−mγ̇)) + νγ̇ increases with γ̇; the root lies in [0, τ/ν].
+        let (mut lo, mut hi) = (0.0, tau / self.nu);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if self.tau_y * -(-self.m * mid).exp_m1() + self.nu * mid > tau {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}
+
+/// u(z) of the steady layered channel at the points `zs`. The shear stress is linear,
+/// τ/ρ = g·(zc − z); zc (the zero-stress plane) is found by bisection so that u = 0 at both
+/// walls; the velocity is integrated from the lower wall, du/dz = sign(τ)·γ̇(|τ|) (ideal
+/// Bingham: max(|τ| − τ_y, 0)/ν, a plug where |τ| ≤ τ_y).
 pub fn steady_layers(layers: &[Layer], g: f64, zw0: f64, zw1: f64, zs: &[f64]) -> Vec<f64> {
-    const N: usize = 20_000;
+    let n = if layers.iter().any(|l| l.m > 0.0) { 2_000 } else { 20_000 };
+    steady_layers_n(layers, g, zw0, zw1, zs, n)
+}
+
+#[allow(non_snake_case)]
+fn steady_layers_n(layers: &[Layer], g: f64, zw0: f64, zw1: f64, zs: &[f64], N: usize) -> Vec<f64> {
     let dz = (zw1 - zw0) / N as f64;
     let layer_at = |z: f64| layers.iter().find(|l| z <= l.z_top).copied().unwrap_or(*layers.last().expect("a layer"));
     let slope = |z: f64, zc: f64| {
-        let l = layer_at(z);
         let tau = g * (zc - z);
-        tau.signum() * (tau.abs() - l.tau_y).max(0.0) / l.nu
+        tau.signum() * layer_at(z).rate(tau.abs())
     };
     // u(z) on the fine grid (midpoint rule) for a trial zc.
     let integrate = |zc: f64| -> Vec<f64> {
@@ -36,7 +66,7 @@ pub fn steady_layers(layers: &[Layer], g: f64, zw0: f64, zw1: f64, zs: &[f64]) -
         }
         u
     };
-    // u(zw1) decreases with zc... increases: a higher zero-stress plane adds forward shear.
+    // u(zw1) increases with zc: a higher zero-stress plane adds forward shear.
     let (mut lo, mut hi) = (zw0, zw1);
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);
@@ -112,7 +142,7 @@ mod tests {
         let zs: Vec<f64> = (0..=40).map(|i| i as f64 * 0.025).collect();
         let (g, nu) = (0.1, 0.1);
         for ty in [0.0, 0.02, 0.04] {
-            let u = steady_layers(&[Layer { z_top: 1.0, nu, tau_y: ty }], g, 0.0, 1.0, &zs);
+            let u = steady_layers(&[Layer::bingham(1.0, nu, ty)], g, 0.0, 1.0, &zs);
             let y0 = ty / g;
             for (&z, &v) in zs.iter().zip(&u) {
                 let y = (z - 0.5).abs();
@@ -120,6 +150,11 @@ mod tests {
                 assert!((v - want).abs() < 1e-6, "tau_y {ty} z {z}: {v} vs {want}");
             }
         }
+        // A large regularisation exponent tends to the ideal law; a small one creeps in the plug.
+        let ideal = steady_layers(&[Layer::bingham(1.0, nu, 0.02)], g, 0.0, 1.0, &[0.5])[0];
+        let reg = |m: f64| steady_layers(&[Layer { m, ..Layer::bingham(1.0, nu, 0.02) }], g, 0.0, 1.0, &[0.5])[0];
+        println!("plug 0.02: ideal {ideal:.5}, m=100 {:.5}, m=1e4 {:.5}", reg(100.0), reg(1e4));
+        assert!((reg(1e4) - ideal).abs() < 2e-3 * ideal && reg(100.0) > 1.03 * ideal);
         // Steady limit of the transient.
         for &z in &zs {
             assert!((newtonian_transient(z, 1e3, g, nu, 0.0, 1.0) - g / (2.0 * nu) * z * (1.0 - z)).abs() < 1e-9);

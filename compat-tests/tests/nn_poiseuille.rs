@@ -151,7 +151,7 @@ fn two_layer_steady_state_matches_analytic() {
     let Some(text) = case_text() else { return };
     let Some(dir) = shared_or_skip("refdata/analytic") else { return };
     let (_, rows) = read_table(&dir.join("poiseuille_twolayer_newtonian_bingham_g0.1.csv")).expect("table");
-    let layers = |zi: f64| [Layer { z_top: zi, nu: NU, tau_y: 0.0 }, Layer { z_top: 2.0, nu: NU, tau_y: 0.04 }];
+    let layers = |zi: f64| [Layer::bingham(zi, NU, 0.0), Layer::bingham(2.0, NU, 0.04)];
     let zs: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     let mine = steady_layers(&layers(0.5), G, 0.0, 1.0, &zs);
     let dev = rows.iter().zip(&mine).map(|(r, m)| (r[1] - m).abs()).fold(0.0, f64::max);
@@ -212,7 +212,7 @@ fn newtonian_channel_start_up() {
 /// Plug velocity (the maximum) and the RMS of the bins relative to it.
 fn bingham_errors(prof: &[(f64, f64)], tau_y: f64, zw0: f64, zw1: f64) -> (f64, f64) {
     let z: Vec<f64> = prof.iter().map(|p| p.0).collect();
-    let an = steady_layers(&[Layer { z_top: 2.0, nu: NU, tau_y }], G, zw0, zw1, &z);
+    let an = steady_layers(&[Layer::bingham(2.0, NU, tau_y)], G, zw0, zw1, &z);
     let plug = an.iter().copied().fold(0.0, f64::max);
     let ours = prof.iter().map(|p| p.1).fold(0.0, f64::max);
     let rms = (prof.iter().zip(&an).map(|(p, a)| (p.1 - a).powi(2)).sum::<f64>() / an.len() as f64).sqrt();

@@ -110,6 +110,11 @@ pub fn report(case: &Case) -> Report {
             );
         }
     }
+    if let Some(g) = &generated {
+        if let Some(v) = crate::scene::Scene::new(case, &g.constants, &g.particles, &Default::default()).ok().as_ref().and_then(crate::solver::timestep::predict_viscous) {
+            let _ = writeln!(s, "{}", viscous_text(&v, case.params.relaxation_dt));
+        }
+    }
     if !case.special.gauges.is_empty() {
         let _ = writeln!(s, "\nGauges:");
         for g in &case.special.gauges {
@@ -137,6 +142,19 @@ pub fn report(case: &Case) -> Report {
         let _ = writeln!(s, "{w}");
     }
     Report { text: s, generated, gencase_error }
+}
+
+/// The viscous time-step prediction of a multiphase case, for a user deciding whether to run it.
+fn viscous_text(v: &crate::solver::timestep::ViscousPrediction, relax: f64) -> String {
+    let lim = if v.dt_visc < v.dt_sound { "the viscous limit" } else { "the sound-speed limit" };
+    let mut t = format!(
+        "Time step: the largest effective viscosity is {:.4} m²/s (phase mkfluid {}: {}),\n  viscous limit CFL·h²/(eta·RelaxationDt) = {:.3e} s (RelaxationDt {relax}), sound-speed limit CFL·h/cs0 = {:.3e} s:\n  {lim} sets dt, about {:.0} steps to TimeMax.",
+        v.eta_max, v.mkfluid, v.dominant, v.dt_visc, v.dt_sound, v.steps
+    );
+    if v.dt_visc < v.dt_sound {
+        let _ = write!(t, "\n  To speed it up: lower the dominant term (dt scales as 1/eta) or RelaxationDt (dt scales as 1/RelaxationDt); it stops limiting below eta = {:.4} m²/s.", v.eta_max * v.dt_visc / v.dt_sound);
+    }
+    t
 }
 
 pub fn run(a: Args) -> anyhow::Result<i32> {

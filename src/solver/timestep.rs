@@ -68,3 +68,60 @@ mod tests {
         p.cfl * p.h / p.cs0
     }
 }
+
+/// What the viscous limit dt3 of a multiphase scene will be, predicted from its phases before
+/// running (`rsph info`): the largest effective viscosity a phase reaches (its plug value, as
+/// |D| → 0), the dt it implies against the sound-speed limit, and the phase term behind it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViscousPrediction {
+    pub eta_max: f64,
+    /// mkfluid of the phase with the largest η.
+    pub mkfluid: u16,
+    /// The term of that phase's η that dominates, named by its parameters.
+    pub dominant: String,
+    /// CFL·h²/(η_max·λ).
+    pub dt_visc: f64,
+    /// CFL·h/cs0, the still-fluid limit of dt2.
+    pub dt_sound: f64,
+    /// TimeMax over the smaller of the two.
+    pub steps: f64,
+}
+
+/// The shear rate at which a shear-thinning power law (n < 1, unbounded at zero rate) is
+/// evaluated for the prediction, 1/s.
+pub const PREDICT_RATE_THINNING: f64 = 1e-3;
+
+pub fn predict_viscous(scene: &crate::scene::Scene) -> Option<ViscousPrediction> {
+    use super::rheology::{eta_dualsphysics, eta_published};
+    let m = scene.multiphase.as_ref()?;
+    let published = m.law == crate::scene::HbpLaw::Published;
+    let mut best: Option<(f64, &crate::scene::PhaseConst)> = None;
+    for ph in &m.phases {
+        let p = &ph.hbp;
+        // The limit from above: a plug's |D| is small but not zero (at exactly zero
+        // DualSPHysics' form jumps to m·τ_y + K, from m·τ_y/2 + K just above).
+        let rate = if p.n < 1.0 { PREDICT_RATE_THINNING } else { 1e-9 };
+        let eta = if published { eta_published(rate, p) } else { eta_dualsphysics(rate, p) };
+        if best.is_none_or(|b| eta > b.0) {
+            best = Some((eta, ph));
+        }
+    }
+    let (eta_max, ph) = best?;
+    let p = &ph.hbp;
+    let rate = if p.n < 1.0 { PREDICT_RATE_THINNING } else { 1.0 };
+    let power_part = if p.tau_max != 0.0 { p.k } else { p.k * rate.powf(p.n - 1.0) };
+    let yield_part = eta_max - power_part;
+    let dominant = if yield_part < power_part && p.n < 1.0 {
+        format!("visco·|D|^(HBP_n−1) = {power_part:.4} m²/s at |D| = {PREDICT_RATE_THINNING} 1/s (shear thinning, HBP_n = {})", p.n)
+    } else if yield_part < power_part {
+        format!("visco = {} m²/s", p.k)
+    } else if p.tau_max != 0.0 {
+        format!("Bi_multi·visco = {yield_part:.4} m²/s (the bi-viscosity plateau)")
+    } else {
+        let half = if published { "" } else { "/2, as DualSPHysics' form has it" };
+        format!("HBP_m·tau_yield{half} = {yield_part:.4} m²/s with HBP_m = {} s, tau_yield = {} m²/s² (the regularised plug); visco = {}", p.m, p.tau_y, p.k)
+    };
+    let dt_visc = if eta_max > 0.0 { scene.cfl * scene.h * scene.h / (eta_max * m.relaxation_dt) } else { f64::INFINITY };
+    let dt_sound = scene.cfl * scene.h / scene.cs0;
+    Some(ViscousPrediction { eta_max, mkfluid: ph.mkfluid, dominant, dt_visc, dt_sound, steps: scene.time_max / dt_visc.min(dt_sound) })
+}
