@@ -40,6 +40,10 @@ pub struct Args {
     /// CSV files `<BASE>_NNNN.csv` in PartVTK's layout.
     #[arg(long, value_name = "BASE")]
     pub savecsv: Option<PathBuf>,
+    /// One VTKHDF file with every selected Part as a time step; name it `.vtkhdf` (ParaView ≥ 5.12 picks
+    /// its reader by that extension). Needs a build with `--features hdf5`.
+    #[arg(long, value_name = "FILE")]
+    pub savehdf5: Option<PathBuf>,
 }
 
 pub fn run(a: Args) -> Result<i32> {
@@ -61,6 +65,7 @@ pub fn run(a: Args) -> Result<i32> {
     o.savevtk = a.savevtk;
     o.savevtp = a.savevtp;
     o.savecsv = a.savecsv;
+    o.savehdf5 = a.savehdf5;
     let s = partvtk::run(&o)?;
     let total: usize = s.parts.iter().map(|p| p.1).sum();
     println!(

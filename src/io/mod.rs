@@ -1,8 +1,12 @@
-//! File formats shared with DualSPHysics: the JBinaryData `.bi4` family (spec §5) and VTK output (spec §4.3/4.4).
+//! File formats shared with DualSPHysics: the JBinaryData `.bi4` family (spec §5) and VTK output (spec §4.3/4.4),
+//! plus VTKHDF output (feature `hdf5`).
 
 pub mod bi4;
 pub mod partdata;
 pub mod vtk;
+/// VTKHDF (HDF5) particle time series: needs libhdf5, so only with `--features hdf5`.
+#[cfg(feature = "hdf5")]
+pub mod vtkhdf;
 
 use std::fs::File;
 use std::io::{BufWriter, Write};

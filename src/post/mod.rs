@@ -13,6 +13,7 @@ pub mod compare;
 pub mod measure;
 pub mod partvtk;
 pub mod points;
+pub mod savehdf5;
 
 use std::path::{Path, PathBuf};
 

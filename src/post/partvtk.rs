@@ -17,6 +17,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 
+use super::savehdf5::Series;
 use super::{
     classifier_for, data_dir, fmt_e, fmt_g, make_parent, numbered, parts_in_range, press_of,
     Classifier, Kind, MkFilter, TypeFilter,
@@ -47,6 +48,8 @@ pub struct Options {
     pub savevtp: Option<PathBuf>,
     /// Base name of the CSV files (`<base>_NNNN.csv`).
     pub savecsv: Option<PathBuf>,
+    /// One VTKHDF file holding every selected Part as a time step (needs the `hdf5` feature).
+    pub savehdf5: Option<PathBuf>,
 }
 
 impl Options {
@@ -62,6 +65,7 @@ impl Options {
             savevtk: None,
             savevtp: None,
             savecsv: None,
+            savehdf5: None,
         }
     }
 
@@ -252,9 +256,15 @@ pub fn csv_text(s: &Selection, opt: &Options) -> String {
 
 /// Runs the tool over every Part file in range.
 pub fn run(opt: &Options) -> Result<Summary> {
-    if opt.savevtk.is_none() && opt.savevtp.is_none() && opt.savecsv.is_none() {
-        bail!("nothing to write: give -savevtk, -savevtp or -savecsv");
+    if opt.savevtk.is_none()
+        && opt.savevtp.is_none()
+        && opt.savecsv.is_none()
+        && opt.savehdf5.is_none()
+    {
+        bail!("nothing to write: give -savevtk, -savevtp, -savecsv or -savehdf5");
     }
+    // First, so that a build without the hdf5 feature fails before reading any Part.
+    let mut hdf5 = opt.savehdf5.as_deref().map(Series::create).transpose()?;
     let data = data_dir(&opt.dirin)?;
     let parts = parts_in_range(&data, opt.first, opt.last)?;
     let mut cls: Option<Classifier> = None;
@@ -297,7 +307,13 @@ pub fn run(opt: &Options) -> Result<Summary> {
                 .with_context(|| format!("writing {}", f.display()))?;
             sum.files.push(f);
         }
+        if let Some(h) = &mut hdf5 {
+            h.append(s.time, &s.pos, &arr)?;
+        }
         sum.parts.push((num, s.idp.len()));
+    }
+    if let Some(h) = hdf5 {
+        sum.files.push(h.finish()?);
     }
     Ok(sum)
 }
