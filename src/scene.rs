@@ -268,7 +268,8 @@ impl Scene {
         let dt_ini = if p.dt_ini > 0.0 { p.dt_ini } else { h / cs0 };
         let mut dt_min = if p.dt_min > 0.0 { p.dt_min } else { p.coef_dt_min * h / cs0 };
         let (case_min, case_max) = particles.bbox().ok_or_else(|| anyhow!("the case has no particles"))?;
-        let border = BORDER_MAP * h;
+        // DualSPHysics keeps KernelH in single precision; the border is computed from it.
+        let border = BORDER_MAP * (h as f32 as f64);
         let (mut dmin, mut dmax) = match &p.domain {
             Some(d) => d.apply(case_min, case_max, border),
             None => (case_min.map(|v| v - border), case_max.map(|v| v + border)),

@@ -267,3 +267,18 @@ fn bingham_dualsphysics_discrepancy() {
     assert!(errs[1].0 < errs[0].0 && errs[1].1.abs() < errs[0].1.abs(), "the published form is not better: {errs:?}");
     assert!(errs[1].0 < 0.05 && errs[1].1.abs() < 0.05);
 }
+
+/// The Part header of a periodic multiphase run carries DualSPHysics' periodic fields.
+#[test]
+fn part_header_periodic_fields_match_dualsphysics() {
+    let Some(dir) = shared_or_skip("refdata/dsph-runs/nn_poiseuille") else { return };
+    let real = rsph::io::partdata::PartData::read(&dir.join("run/data/Part_0020.bi4")).expect("real Part");
+    let input = load_input(&dir.join("CasePoiseuilleNN_Def.xml")).expect("case");
+    let scene = Scene::new(&input.case, &input.constants, &input.particles, &Overrides::default()).expect("scene");
+    let id = rsph::output::parts::RunId { app_name: "rsph".into(), run_code: String::new(), date: String::new(), nortimes: true };
+    let h = rsph::output::parts::header(&scene, &input.particles, &id, true);
+    let r = &real.header;
+    println!("PeriMode {} / {}, PeriXinc {:?} / {:?}", h.peri_mode, r.peri_mode, h.peri_xinc, r.peri_xinc);
+    assert_eq!((h.peri_mode, h.peri_xinc, h.peri_yinc, h.peri_zinc), (r.peri_mode, r.peri_xinc, r.peri_yinc, r.peri_zinc));
+    assert_eq!((h.map_pos_min, h.map_pos_max), (r.map_pos_min, r.map_pos_max), "MapPos");
+}

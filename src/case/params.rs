@@ -341,7 +341,8 @@ impl SimulationDomain {
         let mut hi = [0.0; 3];
         for i in 0..3 {
             let (dlo, dhi) = (pmin[i] - border, pmax[i] + border);
-            let ext = pmax[i] - pmin[i];
+            // Percentages are of the bordered box (DualSPHysics' JSph::ResizeMapLimits).
+            let ext = dhi - dlo;
             lo[i] = match self.posmin[i] {
                 DomainBound::Default => dlo,
                 DomainBound::Fixed(v) => v,

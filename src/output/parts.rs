@@ -20,6 +20,12 @@ pub struct RunId {
     pub nortimes: bool,
 }
 
+/// DualSPHysics' periodic bit set: 1 x, 2 y, 4 z (the real NN Poiseuille Part_Head has 1 with
+/// PeriXinc = (−2.025, 0, 0), the shift of a particle leaving through x max).
+fn peri_mode(scene: &Scene) -> i32 {
+    (0..3).filter(|&k| scene.periodic[k].is_some()).map(|k| 1 << k).sum()
+}
+
 /// The root values shared by Part, PartInfo and (partly) PartOut.
 pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) -> PartHeader {
     PartHeader {
@@ -33,10 +39,10 @@ pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) ->
         data2d_posy: scene.posy2d,
         map_pos_min: scene.domain_min,
         map_pos_max: scene.domain_max,
-        peri_mode: 0,
-        peri_xinc: [0.0; 3],
-        peri_yinc: [0.0; 3],
-        peri_zinc: [0.0; 3],
+        peri_mode: peri_mode(scene),
+        peri_xinc: scene.periodic[0].unwrap_or_default(),
+        peri_yinc: scene.periodic[1].unwrap_or_default(),
+        peri_zinc: scene.periodic[2].unwrap_or_default(),
         axis_div: 0,
         case_np: ps.len() as u64,
         case_nfixed: ps.count(BlockKind::Fixed),
@@ -91,10 +97,10 @@ pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId) -> Item {
         ("ReuseIds", Bool(false)),
         ("MapPosMin", Double3(scene.domain_min)),
         ("MapPosMax", Double3(scene.domain_max)),
-        ("PeriMode", Int(0)),
-        ("PeriXinc", Double3([0.0; 3])),
-        ("PeriYinc", Double3([0.0; 3])),
-        ("PeriZinc", Double3([0.0; 3])),
+        ("PeriMode", Int(peri_mode(scene))),
+        ("PeriXinc", Double3(scene.periodic[0].unwrap_or_default())),
+        ("PeriYinc", Double3(scene.periodic[1].unwrap_or_default())),
+        ("PeriZinc", Double3(scene.periodic[2].unwrap_or_default())),
         ("ViscoType", Uint(scene.visco.code())),
         ("ViscoValue", Float(scene.visco.value() as f32)),
         ("ViscoBoundFactor", Float(scene.visco_bound_factor as f32)),
