@@ -395,7 +395,12 @@ pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
                         [me.v[0] - g.vx[j], if D3 { me.v[1] - g.vy[j] } else { 0.0 }, me.v[2] - g.vz[j]]
                     };
                     let eb = if bound { me.eta } else { g.eta[j] };
-                    let vtemp = mass * (me.eta + eb) / (rr2 + nc.eta2) * irho_b * (fac * rr2);
+                    // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
+                    // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
+                    // yield surface η changes by orders of magnitude within a kernel, and the
+                    // shear stress, continuous there, sees the layers in series.
+                    let esum = if nc.published { 4.0 * me.eta * eb / (me.eta + eb) } else { me.eta + eb };
+                    let vtemp = mass * esum / (rr2 + nc.eta2) * irho_b * (fac * rr2);
                     acc.ace[0] += vtemp * dvv[0];
                     acc.ace[1] += vtemp * dvv[1];
                     acc.ace[2] += vtemp * dvv[2];
