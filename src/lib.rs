@@ -8,6 +8,7 @@ pub mod gencase;
 pub mod io;
 pub mod output;
 pub mod particles;
+pub mod plot;
 pub mod post;
 pub mod runner;
 pub mod scene;

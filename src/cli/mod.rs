@@ -9,6 +9,7 @@ pub mod hbp;
 pub mod info;
 pub mod measure;
 pub mod partvtk;
+pub mod plot;
 pub mod run;
 
 use clap::{Parser, Subcommand};
@@ -40,6 +41,9 @@ pub enum Command {
     Compare(compare::Args),
     /// Herschel-Bulkley-Papanastasiou material (SI units) → DualSPHysics `<phase>` block.
     Hbp(hbp::Args),
+    /// Gauge series, profiles and reference data overlaid in one chart, to PNG or SVG
+    /// (`FILE:XCOL:YCOL ... -o out.png`); run folders give one chart per gauge CSV.
+    Plot(plot::Args),
 }
 
 /// `-name:value` → `--name=value`; `-name` (more than one letter) → `--name`. Negative
@@ -73,6 +77,7 @@ pub fn main_with(args: Vec<String>) -> anyhow::Result<i32> {
         Command::Measure(a) => measure::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Hbp(a) => hbp::run(a),
+        Command::Plot(a) => plot::run(a),
     }
 }
 
