@@ -78,7 +78,7 @@ mod tests {
         assert!((second_invariant(&d).sqrt() - gd / 2.0).abs() < 1e-5);
         // The SPH form with the exact gradient G_xz + G_zx = γ̇.
         let d2 = sph_strain(&[0.0, 0.0, gd, 0.0, 0.0, 0.0]);
-        assert_eq!(d, d2);
+        assert!(d.iter().zip(&d2).all(|(a, b)| (a - b).abs() < 1e-6), "{d:?} vs {d2:?}");
     }
 
     /// An SPH gradient sum over a lattice reproduces a linear field's gradient.
