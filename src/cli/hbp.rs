@@ -77,7 +77,9 @@ pub fn render(a: &Args) -> Result<String> {
     let _ = writeln!(s, "<!-- Published-law equivalent, SPH velocity gradient (VelocityGradientType 2) only: there |D| = gammadot/2,");
     let _ = writeln!(s, "     so tau_yield' = tau_y/rho (unchanged), HBP_m' = 2 m, visco' = (mu/rho) 2^(n - 1) give exactly");
     let _ = writeln!(s, "     mu_eff/rho = tau_y/(rho gammadot) (1 - exp(-m gammadot)) + (mu/rho) gammadot^(n - 1) (Papanastasiou 1987).");
-    let _ = writeln!(s, "     With the FDA gradient (VelocityGradientType 1, the default) |D| has units of s^-2 and no mapping exists. -->");
+    let _ = writeln!(s, "     With the FDA gradient (VelocityGradientType 1, the default) |D| has units of s^-2 and no mapping exists.");
+    let _ = writeln!(s, "     rsph can also evaluate the published law itself from the first block, with either gradient:");
+    let _ = writeln!(s, "     the execution parameter HbpLaw = 2, or rsph run ... -hbplaw:published. -->");
     phase_block(&mut s, a, &q);
     Ok(s)
 }
