@@ -59,7 +59,16 @@ impl NnDdt {
     }
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn pair(&self, rho_a: f32, rho_b: f32, irho_b: f32, drz: f32, irr: f32, dot3: f32, mass: f32) -> f32 {
+    fn pair(
+        &self,
+        rho_a: f32,
+        rho_b: f32,
+        irho_b: f32,
+        drz: f32,
+        irr: f32,
+        dot3: f32,
+        mass: f32,
+    ) -> f32 {
         match self {
             NnDdt::None => 0.0,
             NnDdt::Molteni(t) => t.pair(rho_a, rho_b, irho_b, drz, irr, dot3, mass),
@@ -128,7 +137,11 @@ impl Me {
             tens: if K::TENSILE { fl.tens[i] } else { 0.0 },
             phase: fl.phase[i],
             eta: if pass2 && !consteq { fl.eta[i] } else { 0.0 },
-            tau: if pass2 && consteq { fl.tau[i] } else { [0.0; 6] },
+            tau: if pass2 && consteq {
+                fl.tau[i]
+            } else {
+                [0.0; 6]
+            },
         }
     }
 }
@@ -148,11 +161,68 @@ struct Acc {
     checked: u32,
 }
 
-/// Calls `f(group, bound, j, dx, dy, dz, rr2)` for every real neighbour of `me` (inside 2h,
-/// not itself): fluid, boundary, then the periodic copies of both.
+/// What a pass does with one real neighbour: `BOUND` = a boundary particle, `j` its index in
+/// group `g`. A trait rather than a closure so each of the four neighbour groups gets its own
+/// inlined copy with `BOUND` a constant.
+trait Visit {
+    fn pair<const BOUND: bool>(
+        &self,
+        acc: &mut Acc,
+        g: &Hot,
+        j: usize,
+        dx: f32,
+        dy: f32,
+        dz: f32,
+        rr2: f32,
+    );
+}
+
+/// The real neighbours of `me` (inside 2h, not itself) in one group, block by block.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn neighbours<const D3: bool>(
+fn scan<const D3: bool, const BOUND: bool, V: Visit>(
+    v: &V,
+    ks2: f32,
+    sp: &super::cells::Spans,
+    me: &Me,
+    g: &Hot,
+    begin: &[u32],
+    near: &mut Near,
+    acc: &mut Acc,
+) {
+    if g.is_empty() {
+        return;
+    }
+    sp.for_each(begin, |lo, hi| {
+        acc.checked += (hi - lo) as u32;
+        let mut b0 = lo;
+        while b0 < hi {
+            let b1 = (b0 + super::forces::BLOCK).min(hi);
+            let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
+            near.fill::<D3>(me.x, me.y, me.z, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
+            acc.real += near.n as u32;
+            for k in 0..near.n {
+                let dy = if D3 { near.dy[k] } else { 0.0 };
+                v.pair::<BOUND>(
+                    acc,
+                    g,
+                    b0 + near.j[k] as usize,
+                    near.dx[k],
+                    dy,
+                    near.dz[k],
+                    near.rr2[k],
+                );
+            }
+            b0 = b1;
+        }
+    });
+}
+
+/// Visits every real neighbour of `me`: fluid, boundary, then the periodic copies of both.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn neighbours<const D3: bool, V: Visit>(
+    v: &V,
     ks2: f32,
     grid: &Grid,
     me: &Me,
@@ -163,36 +233,22 @@ fn neighbours<const D3: bool>(
     gh: &GhostGroups,
     near: &mut Near,
     acc: &mut Acc,
-    mut f: impl FnMut(&mut Acc, &Hot, bool, usize, f32, f32, f32, f32),
 ) {
     let sp = grid.spans([me.x, me.y, me.z], ks2.sqrt());
-    let groups: [(&Hot, &[u32], bool); 4] = [(fl, fbegin, false), (bd, bbegin, true), (&gh.fluid.hot, &gh.fluid.begin, false), (&gh.bound.hot, &gh.bound.begin, true)];
-    for (g, begin, bound) in groups {
-        if g.is_empty() {
-            continue;
-        }
-        sp.for_each(begin, |lo, hi| {
-            acc.checked += (hi - lo) as u32;
-            let mut b0 = lo;
-            while b0 < hi {
-                let b1 = (b0 + super::forces::BLOCK).min(hi);
-                let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
-                near.fill::<D3>(me.x, me.y, me.z, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
-                acc.real += near.n as u32;
-                for k in 0..near.n {
-                    let dy = if D3 { near.dy[k] } else { 0.0 };
-                    f(acc, g, bound, b0 + near.j[k] as usize, near.dx[k], dy, near.dz[k], near.rr2[k]);
-                }
-                b0 = b1;
-            }
-        });
-    }
+    scan::<D3, false, V>(v, ks2, &sp, me, fl, fbegin, near, acc);
+    scan::<D3, true, V>(v, ks2, &sp, me, bd, bbegin, near, acc);
+    scan::<D3, false, V>(v, ks2, &sp, me, &gh.fluid.hot, &gh.fluid.begin, near, acc);
+    scan::<D3, true, V>(v, ks2, &sp, me, &gh.bound.hot, &gh.bound.begin, near, acc);
 }
 
 /// τ·fr for a symmetric τ.
 #[inline(always)]
 fn tau_dot(t: &Sym, fr: [f32; 3]) -> [f32; 3] {
-    [t[0] * fr[0] + t[1] * fr[1] + t[2] * fr[2], t[1] * fr[0] + t[3] * fr[1] + t[4] * fr[2], t[2] * fr[0] + t[4] * fr[1] + t[5] * fr[2]]
+    [
+        t[0] * fr[0] + t[1] * fr[1] + t[2] * fr[2],
+        t[1] * fr[0] + t[3] * fr[1] + t[4] * fr[2],
+        t[2] * fr[0] + t[4] * fr[1] + t[5] * fr[2],
+    ]
 }
 
 /// The per-particle outputs of pass 1.
@@ -223,7 +279,11 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == n && fl.phase.len() == n);
     assert!(!SPH || out.grad.len() == n);
     let nchunks = n.div_ceil(CHUNK);
-    let grad_c: Vec<&mut [Sym]> = if SPH { out.grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
+    let grad_c: Vec<&mut [Sym]> = if SPH {
+        out.grad.chunks_mut(CHUNK).collect()
+    } else {
+        (0..nchunks).map(|_| <&mut [Sym]>::default()).collect()
+    };
     let shift_on = nc.shift != ShiftMode::None;
     let bound_cancels = matches!(nc.shift, ShiftMode::IgnoreBound | ShiftMode::IgnoreFixed);
     out.ace
@@ -240,83 +300,36 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
                 let me = Me::load::<D3, K>(fl, i, false, CONSTEQ);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
-                neighbours::<D3>(nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc, |acc, g, bound, j, dx, dy, dz, rr2| {
-                    let pb = if bound { me.phase } else { g.phase[j] };
-                    let phb = &nc.phases[pb as usize];
-                    let mass = if bound { nc.mass_bound } else { phb.mass };
-                    let fac = k.fac(rr2);
-                    let fr = [fac * dx, fac * dy, fac * dz];
-                    let (rho_b, irho_b) = (g.rho[j], g.irho[j]);
-                    let irr = 1.0 / (rr2 + nc.eta2);
-                    let mut prs = (me.press + g.press[j]) * (me.irho * irho_b);
-                    if K::TENSILE {
-                        prs += k.tensil_f(rr2) * (me.tens + g.tens[j]);
-                    }
-                    let p_vpm = -prs * mass;
-                    acc.ace[0] += p_vpm * fr[0];
-                    acc.ace[1] += p_vpm * fr[1];
-                    acc.ace[2] += p_vpm * fr[2];
-                    let dv = [me.v[0] - g.vx[j], if D3 { me.v[1] - g.vy[j] } else { 0.0 }, me.v[2] - g.vz[j]];
-                    acc.ar += mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
-                    let drfr = fac * rr2;
-                    if nc.ddt.active() {
-                        if bound {
-                            if nc.ddt.bound_switches_off() {
-                                acc.ddt_off = true;
-                            }
-                        } else if pb == me.phase {
-                            acc.delta += nc.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
-                        }
-                    }
-                    if shift_on && !acc.sh_cancel {
-                        if bound && bound_cancels {
-                            acc.sh_cancel = true;
-                        } else if !bound && pb != me.phase && pha.mass > phb.mass {
-                            // A lighter phase does not pull a heavier particle; as coded, the x
-                            // sum so far is dropped too.
-                            acc.sh[0] = 0.0;
-                        } else {
-                            let mr = mass * irho_b;
-                            acc.sh[0] += mr * fr[0];
-                            acc.sh[1] += mr * fr[1];
-                            acc.sh[2] += mr * fr[2];
-                            acc.sh[3] -= mr * drfr;
-                        }
-                    }
-                    let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
-                    acc.visc = acc.visc.max(dot * irr);
-                    // No slip at a boundary neighbour: the wall mirrors the velocity.
-                    let dvv = if bound { [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]] } else { dv };
-                    if SPH {
-                        velgrad::sph_grad_pair(&mut acc.grad, mass * irho_b, dvv, fr);
-                    } else {
-                        let d = velgrad::fda_strain(dvv, [dx, dy, dz], rr2);
-                        let eta = nc.eta(&d, &phb.hbp, &pha.hbp, true);
-                        acc.eta_max = acc.eta_max.max(eta);
-                        if CONSTEQ {
-                            let t = tau_dot(&d, fr);
-                            let c = 2.0 * eta * mass * irho_b;
-                            acc.ace[0] += c * t[0];
-                            acc.ace[1] += c * t[1];
-                            acc.ace[2] += c * t[2];
-                        } else {
-                            let vtemp = mass * 2.0 * eta * irr * irho_b * drfr;
-                            acc.ace[0] += vtemp * dvv[0];
-                            acc.ace[1] += vtemp * dvv[1];
-                            acc.ace[2] += vtemp * dvv[2];
-                        }
-                    }
-                });
+                let v = Pass1Pair::<D3, SPH, CONSTEQ, K> {
+                    k,
+                    nc,
+                    me,
+                    pha,
+                    shift_on,
+                    bound_cancels,
+                };
+                neighbours::<D3, _>(
+                    &v, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc,
+                );
                 if !D3 {
                     acc.ace[1] = 0.0;
                 }
                 ace_c[q] = acc.ace;
-                ar_c[q] = acc.ar + if nc.ddt.active() && !acc.ddt_off { acc.delta * pha.khc } else { 0.0 };
+                ar_c[q] = acc.ar
+                    + if nc.ddt.active() && !acc.ddt_off {
+                        acc.delta * pha.khc
+                    } else {
+                        0.0
+                    };
                 if SPH {
                     gr_c[q] = acc.grad;
                 }
                 if shift_on {
-                    sh_c[q] = if acc.sh_cancel { [0.0, 0.0, 0.0, f32::MAX] } else { acc.sh };
+                    sh_c[q] = if acc.sh_cancel {
+                        [0.0, 0.0, 0.0, f32::MAX]
+                    } else {
+                        acc.sh
+                    };
                 }
                 counts.visc_max = counts.visc_max.max(acc.visc);
                 counts.eta_max = counts.eta_max.max(acc.eta_max);
@@ -330,9 +343,23 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
 
 /// SPH path, between the passes: D_a from the gradient sums, η_a with the particle's own
 /// phase, and τ_a = 2η_aD_a (`CONSTEQ`). Writes `eta` (and `tau`); returns max η.
-pub fn particle_eta<const CONSTEQ: bool>(nc: &NnConsts, grad: &[Sym], phase: &[u8], eta: &mut [f32], tau: &mut [Sym]) -> f32 {
-    assert!(grad.len() == eta.len() && phase.len() == eta.len() && (!CONSTEQ || tau.len() == eta.len()));
-    let tau_c: Vec<&mut [Sym]> = if CONSTEQ { tau.chunks_mut(CHUNK).collect() } else { (0..eta.len().div_ceil(CHUNK)).map(|_| <&mut [Sym]>::default()).collect() };
+pub fn particle_eta<const CONSTEQ: bool>(
+    nc: &NnConsts,
+    grad: &[Sym],
+    phase: &[u8],
+    eta: &mut [f32],
+    tau: &mut [Sym],
+) -> f32 {
+    assert!(
+        grad.len() == eta.len() && phase.len() == eta.len() && (!CONSTEQ || tau.len() == eta.len())
+    );
+    let tau_c: Vec<&mut [Sym]> = if CONSTEQ {
+        tau.chunks_mut(CHUNK).collect()
+    } else {
+        (0..eta.len().div_ceil(CHUNK))
+            .map(|_| <&mut [Sym]>::default())
+            .collect()
+    };
     eta.par_chunks_mut(CHUNK)
         .zip(tau_c.into_par_iter())
         .enumerate()
@@ -369,49 +396,198 @@ pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
     ace: &mut [[f32; 3]],
 ) {
     assert!(ace.len() == fl.len());
-    ace.par_chunks_mut(CHUNK).enumerate().for_each(|(ci, ace_c)| {
-        let mut near = Near::new();
-        for q in 0..ace_c.len() {
-            let i = ci * CHUNK + q;
-            let me = Me::load::<D3, K>(fl, i, true, CONSTEQ);
-            let mut acc = Acc::default();
-            neighbours::<D3>(nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc, |acc, g, bound, j, dx, dy, dz, rr2| {
-                let mass = if bound { nc.mass_bound } else { nc.phases[g.phase[j] as usize].mass };
-                let fac = k.fac(rr2);
-                let fr = [fac * dx, fac * dy, fac * dz];
-                let irho_b = g.irho[j];
-                if CONSTEQ {
-                    let tb = if bound { me.tau } else { g.tau[j] };
-                    let ts: Sym = std::array::from_fn(|c| me.tau[c] + tb[c]);
-                    let t = tau_dot(&ts, fr);
-                    let c = mass * irho_b;
-                    acc.ace[0] += c * t[0];
-                    acc.ace[1] += c * t[1];
-                    acc.ace[2] += c * t[2];
-                } else {
-                    let dvv = if bound {
-                        [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
-                    } else {
-                        [me.v[0] - g.vx[j], if D3 { me.v[1] - g.vy[j] } else { 0.0 }, me.v[2] - g.vz[j]]
-                    };
-                    let eb = if bound { me.eta } else { g.eta[j] };
-                    // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
-                    // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
-                    // yield surface η changes by orders of magnitude within a kernel, and the
-                    // shear stress, continuous there, sees the layers in series.
-                    let esum = if nc.published { 4.0 * me.eta * eb / (me.eta + eb) } else { me.eta + eb };
-                    let vtemp = mass * esum / (rr2 + nc.eta2) * irho_b * (fac * rr2);
-                    acc.ace[0] += vtemp * dvv[0];
-                    acc.ace[1] += vtemp * dvv[1];
-                    acc.ace[2] += vtemp * dvv[2];
+    ace.par_chunks_mut(CHUNK)
+        .enumerate()
+        .for_each(|(ci, ace_c)| {
+            let mut near = Near::new();
+            for q in 0..ace_c.len() {
+                let i = ci * CHUNK + q;
+                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ);
+                let mut acc = Acc::default();
+                let v = Pass2Pair::<D3, CONSTEQ, K> { k, nc, me };
+                neighbours::<D3, _>(
+                    &v, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc,
+                );
+                let a = &mut ace_c[q];
+                a[0] += acc.ace[0];
+                if D3 {
+                    a[1] += acc.ace[1];
                 }
-            });
-            let a = &mut ace_c[q];
-            a[0] += acc.ace[0];
-            if D3 {
-                a[1] += acc.ace[1];
+                a[2] += acc.ace[2];
             }
-            a[2] += acc.ace[2];
+        });
+}
+
+/// Pass 1's work on one pair.
+struct Pass1Pair<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> {
+    k: &'a K,
+    nc: &'a NnConsts,
+    me: Me,
+    pha: &'a PhaseHot,
+    shift_on: bool,
+    bound_cancels: bool,
+}
+
+impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Visit
+    for Pass1Pair<'_, D3, SPH, CONSTEQ, K>
+{
+    #[inline(always)]
+    fn pair<const BOUND: bool>(
+        &self,
+        acc: &mut Acc,
+        g: &Hot,
+        j: usize,
+        dx: f32,
+        dy: f32,
+        dz: f32,
+        rr2: f32,
+    ) {
+        let (k, nc, me, pha, shift_on, bound_cancels) = (
+            self.k,
+            self.nc,
+            &self.me,
+            self.pha,
+            self.shift_on,
+            self.bound_cancels,
+        );
+        let bound = BOUND;
+        let pb = if bound { me.phase } else { g.phase[j] };
+        let phb = &nc.phases[pb as usize];
+        let mass = if bound { nc.mass_bound } else { phb.mass };
+        let fac = k.fac(rr2);
+        let fr = [fac * dx, fac * dy, fac * dz];
+        let (rho_b, irho_b) = (g.rho[j], g.irho[j]);
+        let irr = 1.0 / (rr2 + nc.eta2);
+        let mut prs = (me.press + g.press[j]) * (me.irho * irho_b);
+        if K::TENSILE {
+            prs += k.tensil_f(rr2) * (me.tens + g.tens[j]);
         }
-    });
+        let p_vpm = -prs * mass;
+        acc.ace[0] += p_vpm * fr[0];
+        acc.ace[1] += p_vpm * fr[1];
+        acc.ace[2] += p_vpm * fr[2];
+        let dv = [
+            me.v[0] - g.vx[j],
+            if D3 { me.v[1] - g.vy[j] } else { 0.0 },
+            me.v[2] - g.vz[j],
+        ];
+        acc.ar += mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
+        let drfr = fac * rr2;
+        if nc.ddt.active() {
+            if bound {
+                if nc.ddt.bound_switches_off() {
+                    acc.ddt_off = true;
+                }
+            } else if pb == me.phase {
+                acc.delta += nc.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
+            }
+        }
+        if shift_on && !acc.sh_cancel {
+            if bound && bound_cancels {
+                acc.sh_cancel = true;
+            } else if !bound && pb != me.phase && pha.mass > phb.mass {
+                // A lighter phase does not pull a heavier particle; as coded, the x
+                // sum so far is dropped too.
+                acc.sh[0] = 0.0;
+            } else {
+                let mr = mass * irho_b;
+                acc.sh[0] += mr * fr[0];
+                acc.sh[1] += mr * fr[1];
+                acc.sh[2] += mr * fr[2];
+                acc.sh[3] -= mr * drfr;
+            }
+        }
+        let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
+        acc.visc = acc.visc.max(dot * irr);
+        // No slip at a boundary neighbour: the wall mirrors the velocity.
+        let dvv = if bound {
+            [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
+        } else {
+            dv
+        };
+        if SPH {
+            velgrad::sph_grad_pair(&mut acc.grad, mass * irho_b, dvv, fr);
+        } else {
+            let d = velgrad::fda_strain(dvv, [dx, dy, dz], rr2);
+            let eta = nc.eta(&d, &phb.hbp, &pha.hbp, true);
+            acc.eta_max = acc.eta_max.max(eta);
+            if CONSTEQ {
+                let t = tau_dot(&d, fr);
+                let c = 2.0 * eta * mass * irho_b;
+                acc.ace[0] += c * t[0];
+                acc.ace[1] += c * t[1];
+                acc.ace[2] += c * t[2];
+            } else {
+                let vtemp = mass * 2.0 * eta * irr * irho_b * drfr;
+                acc.ace[0] += vtemp * dvv[0];
+                acc.ace[1] += vtemp * dvv[1];
+                acc.ace[2] += vtemp * dvv[2];
+            }
+        }
+    }
+}
+
+/// Pass 2's work on one pair.
+struct Pass2Pair<'a, const D3: bool, const CONSTEQ: bool, K: Kernel> {
+    k: &'a K,
+    nc: &'a NnConsts,
+    me: Me,
+}
+
+impl<const D3: bool, const CONSTEQ: bool, K: Kernel> Visit for Pass2Pair<'_, D3, CONSTEQ, K> {
+    #[inline(always)]
+    fn pair<const BOUND: bool>(
+        &self,
+        acc: &mut Acc,
+        g: &Hot,
+        j: usize,
+        dx: f32,
+        dy: f32,
+        dz: f32,
+        rr2: f32,
+    ) {
+        let (k, nc, me) = (self.k, self.nc, &self.me);
+        let bound = BOUND;
+        let mass = if bound {
+            nc.mass_bound
+        } else {
+            nc.phases[g.phase[j] as usize].mass
+        };
+        let fac = k.fac(rr2);
+        let fr = [fac * dx, fac * dy, fac * dz];
+        let irho_b = g.irho[j];
+        if CONSTEQ {
+            let tb = if bound { me.tau } else { g.tau[j] };
+            let ts: Sym = std::array::from_fn(|c| me.tau[c] + tb[c]);
+            let t = tau_dot(&ts, fr);
+            let c = mass * irho_b;
+            acc.ace[0] += c * t[0];
+            acc.ace[1] += c * t[1];
+            acc.ace[2] += c * t[2];
+        } else {
+            let dvv = if bound {
+                [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
+            } else {
+                [
+                    me.v[0] - g.vx[j],
+                    if D3 { me.v[1] - g.vy[j] } else { 0.0 },
+                    me.v[2] - g.vz[j],
+                ]
+            };
+            let eb = if bound { me.eta } else { g.eta[j] };
+            // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
+            // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
+            // yield surface η changes by orders of magnitude within a kernel, and the
+            // shear stress, continuous there, sees the layers in series.
+            let esum = if nc.published {
+                4.0 * me.eta * eb / (me.eta + eb)
+            } else {
+                me.eta + eb
+            };
+            let vtemp = mass * esum / (rr2 + nc.eta2) * irho_b * (fac * rr2);
+            acc.ace[0] += vtemp * dvv[0];
+            acc.ace[1] += vtemp * dvv[1];
+            acc.ace[2] += vtemp * dvv[2];
+        }
+    }
 }

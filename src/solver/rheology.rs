@@ -129,11 +129,21 @@ pub struct Hbp32 {
     pub n: f32,
     pub tau_max: f32,
     pub bi_multi: f32,
+    /// τ_y = 0, n = 1, no τ_max: both laws give η = K exactly, with no exp or powf.
+    pub newtonian: bool,
 }
 
 impl Hbp32 {
     pub fn new(p: &HbpParams) -> Hbp32 {
-        Hbp32 { k: p.k as f32, tau_y: p.tau_y as f32, m: p.m as f32, n: p.n as f32, tau_max: p.tau_max as f32, bi_multi: p.bi_multi as f32 }
+        Hbp32 {
+            k: p.k as f32,
+            tau_y: p.tau_y as f32,
+            m: p.m as f32,
+            n: p.n as f32,
+            tau_max: p.tau_max as f32,
+            bi_multi: p.bi_multi as f32,
+            newtonian: p.tau_y == 0.0 && p.n == 1.0 && p.tau_max == 0.0,
+        }
     }
 
     /// K·x^(n−1); n = 1 (Newtonian and Bingham) costs no powf.
@@ -151,6 +161,9 @@ impl Hbp32 {
     #[inline(always)]
     pub fn eta_dsph(&self, d: f32, own: &Hbp32) -> f32 {
         const FLOOR: f32 = 1e-18;
+        if self.newtonian && own.tau_max == 0.0 {
+            return self.k;
+        }
         let d = d.max(FLOOR);
         let at_floor = d == FLOOR;
         let has_max = own.tau_max != 0.0;
@@ -176,6 +189,9 @@ impl Hbp32 {
     /// The published law at shear rate `gd` = sqrt(2 D:D) (floored as in [`eta_published`]).
     #[inline(always)]
     pub fn eta_published(&self, gd: f32) -> f32 {
+        if self.newtonian {
+            return self.k;
+        }
         let g = gd.max(GAMMA_DOT_FLOOR as f32);
         let yield_term = self.tau_y * -(-self.m * g).exp_m1() / g;
         yield_term + self.power_law(g)
