@@ -58,6 +58,11 @@ pub struct PartHeader {
     pub splitting: Option<bool>,
 }
 
+/// Per-particle rheology arrays rsph adds to the Part files of a multiphase run (float, one
+/// value per particle): effective kinematic viscosity η (m²/s), shear rate γ̇ = sqrt(2 D:D)
+/// (1/s), shear stress ρ·η·γ̇ (Pa). DualSPHysics' readers look arrays up by name and skip them.
+pub const RHEOLOGY_ARRAYS: [&str; 3] = ["ViscEff", "StrainRate", "Stress"];
+
 /// One particle snapshot: the root values plus the `PART_NNNN` child with its arrays (spec §5.4).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PartData {

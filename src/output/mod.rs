@@ -153,18 +153,15 @@ impl RunOutput {
     fn save_vtk(&self, cpart: u32, snap: &Snapshot, scene: &Scene, ps: &ParticleSet) -> Result<()> {
         let tait = crate::solver::eos::Tait::new(scene.b, scene.rho0, scene.gamma);
         let pts: Vec<[f32; 3]> = snap.pos.iter().map(|p| p.map(|c| c as f32)).collect();
-        let arrays = vec![
+        let mut arrays = vec![
             VtkArray::new("Idp", VtkData::I32(snap.idp.iter().map(|&i| i as i32).collect())),
             VtkArray::new("Vel", VtkData::F32x3(snap.vel.clone())),
             VtkArray::new("Rhop", VtkData::F32(snap.rho.clone())),
             VtkArray::new("Press", VtkData::F32(snap.rho.iter().map(|&r| tait.press(r)).collect())),
             VtkArray::new("Type", VtkData::I16(Self::types(snap, ps).into_iter().map(|t| t as i16).collect())),
         ];
-        let mut arrays = arrays;
-        for a in nn_arrays(snap) {
-            if let crate::io::bi4::ArrayData::Float(v) = a.data {
-                arrays.push(VtkArray::new(&a.name, VtkData::F32(v)));
-            }
+        if let Some(nn) = &snap.nn {
+            arrays.extend(nn.columns().map(|(n, v)| VtkArray::new(n, VtkData::F32(v.to_vec()))));
         }
         write_points(self.dir.join("vtks").join(format!("PartVtk_{cpart:04}.vtk")), &pts, &arrays)?;
         Ok(())
@@ -218,11 +215,7 @@ impl RunOutput {
 }
 
 
-/// The rheology arrays of a multiphase run's Part file (names as `post::partvtk::NN_VARS`).
+/// The rheology arrays of a multiphase run's Part file.
 fn nn_arrays(snap: &Snapshot) -> Vec<bi4::Array> {
-    let Some(nn) = &snap.nn else { return Vec::new() };
-    [("ViscEff", &nn.visc_eff), ("StrainRate", &nn.shear_rate), ("Stress", &nn.stress)]
-        .into_iter()
-        .map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v.clone())))
-        .collect()
+    snap.nn.iter().flat_map(|nn| nn.columns()).map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v.to_vec()))).collect()
 }

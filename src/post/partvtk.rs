@@ -26,15 +26,18 @@ use super::{
     classifier_for, data_dir, fmt_e, fmt_g, make_parent, numbered, parts_in_range, press_of,
     Classifier, Kind, MkFilter, TypeFilter,
 };
-use crate::io::partdata::PartData;
+use crate::io::partdata::{PartData, RHEOLOGY_ARRAYS};
 use crate::io::vtk::{write_points, write_vtp, VtkArray, VtkData};
 
 /// Variables PartVTK can write, in output order.
 pub const KNOWN_VARS: [&str; 9] = ["idp", "vel", "rhop", "press", "type", "mk", "visceff", "strainrate", "stress"];
 /// The rheology variables: (variable, Part file array, CSV header). Effective kinematic
 /// viscosity η, shear rate γ̇ = sqrt(2 D:D), shear stress ρ·η·γ̇.
-pub const NN_VARS: [(&str, &str, &str); 3] =
-    [("visceff", "ViscEff", "ViscEff [m^2/s]"), ("strainrate", "StrainRate", "StrainRate [1/s]"), ("stress", "Stress", "Stress [Pa]")];
+pub const NN_VARS: [(&str, &str, &str); 3] = [
+    ("visceff", RHEOLOGY_ARRAYS[0], "ViscEff [m^2/s]"),
+    ("strainrate", RHEOLOGY_ARRAYS[1], "StrainRate [1/s]"),
+    ("stress", RHEOLOGY_ARRAYS[2], "Stress [Pa]"),
+];
 /// The preset before `-vars:` is applied (spec §4.4).
 pub const DEFAULT_VARS: [&str; 5] = ["idp", "vel", "rhop", "press", "type"];
 

@@ -785,6 +785,14 @@ pub struct NnSnapshot {
     pub stress: Vec<f32>,
 }
 
+impl NnSnapshot {
+    /// The arrays under their Part-file names ([`crate::io::partdata::RHEOLOGY_ARRAYS`]).
+    pub fn columns(&self) -> [(&'static str, &[f32]); 3] {
+        let [a, b, c] = crate::io::partdata::RHEOLOGY_ARRAYS;
+        [(a, &self.visc_eff), (b, &self.shear_rate), (c, &self.stress)]
+    }
+}
+
 /// Particles in id order.
 #[derive(Debug, Default, Clone)]
 pub struct Snapshot {
