@@ -400,7 +400,11 @@ pub(crate) mod readback {
 
     fn run(args: &[&str]) -> String {
         let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tools/vtkhdf_dump.py");
+        // Tests run in parallel threads: a child spawned by one test inherits the descriptor of a
+        // file another test is writing, and with it HDF5's flock, so h5py's own lock on an unrelated
+        // file can fail with EAGAIN (seen: 1 run in ~10). The reader needs no lock.
         let out = Command::new("python3")
+            .env("HDF5_USE_FILE_LOCKING", "FALSE")
             .arg(script)
             .args(args)
             .output()
