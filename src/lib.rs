@@ -10,6 +10,7 @@ pub mod output;
 pub mod particles;
 pub mod plot;
 pub mod post;
+pub mod restart;
 pub mod runner;
 pub mod scene;
 pub mod solver;

@@ -65,6 +65,11 @@ impl ParticleSet {
     pub fn count(&self, kind: BlockKind) -> u64 {
         self.blocks.iter().filter(|b| b.kind == kind).map(|b| b.count).sum()
     }
+    /// Number of particles of the case (the blocks'), which a Part's set may fall short of
+    /// after exclusions.
+    pub fn case_np(&self) -> u64 {
+        self.blocks.iter().map(|b| b.count).sum()
+    }
     /// Number of boundary particles (everything that is not fluid).
     pub fn nbound(&self) -> u64 {
         self.blocks.iter().filter(|b| b.kind.is_bound()).map(|b| b.count).sum()

@@ -18,6 +18,7 @@ use crate::output::parts::{PartStats, RunId};
 use crate::output::runlog::RunLog;
 use crate::output::{RunOutput, SaveOptions};
 use crate::particles::{BlockKind, ParticleSet};
+use crate::restart::Restart;
 use crate::scene::Scene;
 use crate::solver::exclusion::OutParticle;
 use crate::solver::Solver;
@@ -40,6 +41,8 @@ pub struct RunOptions {
     pub stop: Arc<AtomicBool>,
     /// Lines to put at the top of Run.out (input files, command line).
     pub preamble: Vec<String>,
+    /// Continue from a Part of an earlier run (`-partbegin`) instead of the case's particles.
+    pub restart: Option<Restart>,
 }
 
 impl RunOptions {
@@ -56,6 +59,7 @@ impl RunOptions {
             echo: false,
             stop: Arc::new(AtomicBool::new(false)),
             preamble: Vec::new(),
+            restart: None,
         }
     }
 }
@@ -103,7 +107,7 @@ impl PartAcc {
     }
 }
 
-/// Runs a scene to the end. The pool of `opt.threads` threads (0 = all cores) is local to
+/// Runs a scene to the end: from `particles` (the case's), or from `opt.restart`'s Part. The pool of `opt.threads` threads (0 = all cores) is local to
 /// the run.
 pub fn run(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Result<RunSummary> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(opt.threads).build().context("starting the thread pool")?;
@@ -129,12 +133,26 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     }
     log.line(format!("OutputDir=\"{}\"", opt.outdir.display()));
     log.line(format!("OutputDataDir=\"{}\"", opt.outdir.join(&opt.dirdataout).display()));
-    let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, particles)?;
-    let mut solver = Solver::new(scene, particles)?;
+    let first_part = opt.restart.as_ref().map_or(0, |r| r.begin.first);
+    let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, particles, first_part)?;
+    let mut solver = match &opt.restart {
+        None => Solver::new(scene, particles)?,
+        Some(r) => {
+            log.line(format!("PartBegin={}", r.begin.part));
+            log.line(format!("PartBeginDir=\"{}\"", r.begin.dir.display()));
+            log.line(format!("PartBeginFirst={}", r.begin.first));
+            log.line(format!("Restarting from {} at t = {} s", r.file.display(), g(r.time, 9)));
+            Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?
+        }
+    };
+    let t_begin = solver.time;
     let sc = solver.scene.clone();
     // Gauges (spec §4.6): None when the case has none, so no per-step work.
     let mut gauges = crate::gauges::GaugeSystem::new(&sc, &opt.outdir)?;
-    log.line(format!("Loaded particles: {}", kint(particles.len() as u64)));
+    if let Some(gs) = gauges.as_mut() {
+        gs.csv_comma = opt.save.csv_comma;
+    }
+    log.line(format!("Loaded particles: {}", kint(solver.np() as u64)));
     log.line(format!("**{}-Simulation parameters:", if sc.dim == crate::scene::Dim::D2 { "2D" } else { "3D" }));
     log.block(&sc.to_string());
     log.line(format!("Interaction instance: {}", solver.instance_name()));
@@ -160,7 +178,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
 
     let nfluid0 = particles.count(BlockKind::Fluid) as f64;
     let mut time_max = sc.time_max;
-    let mut cpart: u32 = 0;
+    let mut cpart: u32 = first_part;
     let mut acc = PartAcc::default();
     acc.reset();
     let sim_start = Instant::now();
@@ -174,7 +192,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         let np = solver.np();
         let count = |m: u8| acc.out.iter().filter(|o| o.motive == m).count() as u32;
         let stats = PartStats {
-            np_total: particles.len() as u64,
+            np_total: particles.case_np(),
             dtmean: if acc.steps > 0 { acc.dt_sum / acc.steps as f64 } else { 0.0 },
             dtmin: if acc.steps > 0 { acc.dt_min } else { 0.0 },
             dtmax: acc.dt_max,
@@ -190,6 +208,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             npbout: 0,
             npf: solver.fluid.len() as u32,
             cpualloc: solver.memory_bytes() as i64,
+            symplectic_dt_pre: (sc.step == crate::scene::StepAlgorithm::Symplectic).then_some(solver.dt_pre),
         };
         let snap = solver.snapshot();
         out.save_part(&solver.scene, particles, cpart, solver.time, solver.nstep, &snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))?;
@@ -221,12 +240,12 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         gs.calculate_solver(&solver)?;
     }
     let ts = Instant::now();
-    save(&solver, &mut out, 0, &acc, 0.0)?;
+    save(&solver, &mut out, cpart, &acc, 0.0)?;
     if let Some(gs) = gauges.as_mut() {
-        gs.save_part(0)?;
+        gs.save_part(cpart)?;
     }
     timer_save += ts.elapsed().as_secs_f64();
-    log.line(format!("Part_0000      {:>10} particles successfully stored", kint(solver.np() as u64)));
+    log.line(format!("Part_{cpart:04}      {:>10} particles successfully stored", kint(solver.np() as u64)));
     log.line(" ".to_string());
     log.line(format!("[Initialising simulation ({})  {}]", id.run_code, format::date(format::now_unix())));
     log.line("PART   PartTime   TotalSteps   Steps    Particles    Cells        Time/Sec   Finish time");
@@ -234,7 +253,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     out.write_text("Run.out", &log.text())?;
 
     let progress = std::io::stderr().is_terminal();
-    let mut tnext = sc.next_output_time(0.0);
+    let mut tnext = sc.next_output_time(solver.time);
     let mut stopped_by: Option<String> = None;
     let mut last_progress = Instant::now();
     let mut failure: Option<anyhow::Error> = None;
@@ -283,7 +302,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             }
             timer_save += ts.elapsed().as_secs_f64();
             let pr = acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0);
-            let tps = if solver.time > 0.0 { sim / solver.time } else { 0.0 };
+            let tps = if solver.time > t_begin { sim / (solver.time - t_begin) } else { 0.0 };
             let eta = format::date(format::now_unix() + ((time_max - solver.time).max(0.0) * tps) as u64);
             log.line(format!(
                 "{:05}  {:9.6}  {:>11}  {:>7}  {:>11}  {:>11}  {:9.2}  {}",
@@ -327,7 +346,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             last_progress = Instant::now();
             let sim = sim_start.elapsed().as_secs_f64();
             let sps = solver.nstep as f64 / sim.max(1e-9);
-            let eta = if solver.time > 0.0 { (time_max - solver.time) * sim / solver.time } else { 0.0 };
+            let eta = if solver.time > t_begin { (time_max - solver.time) * sim / (solver.time - t_begin) } else { 0.0 };
             eprint!("\r  t={:.5} s  step {}  {:.1} steps/s  ETA {:.0} s    ", solver.time, solver.nstep, sps, eta);
         }
     }
@@ -391,7 +410,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             steps: tot.steps,
             gpips,
             physical_time: solver.time,
-            part_files: cpart as u64 + 1,
+            part_files: (cpart - first_part) as u64 + 1,
             parts_out: out_total,
             max_particles: particles.len() as u64,
             max_cells: solver.grid.ncells() as u64,
@@ -405,7 +424,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             out_mov: out_by[3],
             timers: [t.cells, t.pre_forces, t.forces, t.compute_step, timer_save],
         };
-        out.write_text("Run.csv", &row.csv())?;
+        out.write_csv("Run.csv", &row.csv())?;
     }
     if let Some(e) = failure {
         return Err(e.context(format!("the run stopped; the log is {}", opt.outdir.join("Run.out").display())));
@@ -413,7 +432,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     Ok(RunSummary {
         steps: tot.steps,
         time: solver.time,
-        parts: cpart + 1,
+        parts: cpart - first_part + 1,
         np_final: solver.np(),
         out_total,
         wall: total_wall,

@@ -318,6 +318,26 @@ fn bingham_published_matches_ideal() {
     assert!(e[0].0 < 0.05 && e[0].1.abs() < 0.05, "against ideal Bingham {:?}", e[0]);
 }
 
+/// The case text with the periodic channel `len` metres long instead of 2 (the flow is uniform
+/// along x, so a short period changes only the averaging; it must stay longer than the kernel).
+fn narrowed(text: &str, len: f64) -> String {
+    let out = text.replace("<size x=\"2\"", &format!("<size x=\"{len}\"")).replace("<pointmax x=\"2.1\"", &format!("<pointmax x=\"{}\"", len + 0.1));
+    assert_eq!(out.matches(&format!("<size x=\"{len}\"")).count(), 4, "the shipped case's four boxes");
+    out
+}
+
+/// τ_y/ρ = 0.04 against ideal Bingham: the published law needs m of about 2000 before its own
+/// steady plug is within 5% of the ideal one (2.95% at m = 3000, from [`steady_layers`]); the
+/// plug viscosity m·τ_y then sets dt near 1.6e-6 s, so the channel is 0.1 m long (8 particles
+/// per row, 846 in all) and dp = 0.0125 (the sheared layers 8 dp thick).
+#[test]
+#[ignore = "a Bingham channel with m = 3000, 1.6 million steps (about 35 minutes on one thread)"]
+fn bingham_published_tau004_matches_ideal() {
+    let Some(text) = case_text() else { return };
+    let e = bingham_run(&narrowed(&text, 0.1), DP / 2.0, 0.04, 3000.0, HbpLaw::Published, Overrides::default(), 2.5);
+    assert!(e[0].0 < 0.05 && e[0].1.abs() < 0.05, "against ideal Bingham {:?}", e[0]);
+}
+
 /// The channel DualSPHysics v5.0-NNewtonian is reported 12% (RMS) and 13% (plug) off on
 /// (τ_y/ρ = 0.03, m = 100, no shifting, against the table's walls at 0 and 1): DualSPHysics' form
 /// on the SPH gradient reproduces that; the published law with the same m halves the error.

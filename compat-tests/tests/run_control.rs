@@ -1,6 +1,7 @@
 //! Stopping a run cleanly: a `TERMINATE` file in the output folder (empty: stop at the next
 //! PART; a number: the new TimeMax) and the interrupt flag a Ctrl-C sets. Every Part written
-//! must stay readable and Run.out must say why the run stopped.
+//! must stay readable and Run.out must say why the run stopped. And going on from a Part
+//! (`-partbegin`), which must give the run that never stopped.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
@@ -88,4 +89,103 @@ fn interrupt_flag_writes_a_last_part_and_stops() {
     assert!(s.time < 1.0, "ran on to {}", s.time);
     // The last Part is the state at the interrupt, not a PART boundary.
     assert!((times.last().copied().unwrap_or(0.0) - s.time).abs() < 1e-9);
+}
+
+fn rsph(args: &[&str]) {
+    let v: Vec<String> = std::iter::once("rsph").chain(args.iter().copied()).map(String::from).collect();
+    let code = rsph::cli::main_with(v).unwrap_or_else(|e| panic!("rsph {args:?}: {e:#}"));
+    assert_eq!(code, 0, "rsph {args:?}");
+}
+
+fn part(dir: &Path, n: u32) -> PartData {
+    PartData::read(dir.join(format!("data/Part_{n:04}.bi4"))).expect("Part")
+}
+
+/// The largest difference of a field between two Parts of the same particles.
+fn max_diff(a: &PartData, b: &PartData, f: impl Fn(&PartData, usize) -> Vec<f64>) -> f64 {
+    assert_eq!(a.idp, b.idp, "not the same particles");
+    (0..a.idp.len()).map(|i| f(a, i).iter().zip(f(b, i)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
+}
+
+/// The two-phase channel (Symplectic, periodic, HBP) to 0.2 s in one go, and again from its
+/// Part at 0.1 s in DualSPHysics' spelling: the restart writes the loaded state as its first
+/// PART, takes the same time steps (the Part carries SymplecticDtPre) and ends where the
+/// unbroken run ends, up to the single precision of the Part's positions.
+#[test]
+fn restart_from_a_part_continues_the_run() {
+    let (full, rest) = (outdir("full"), outdir("rest"));
+    let case = case();
+    let case = case.to_str().expect("path");
+    let common = ["-tmax:0.2", "-tout:0.1", "-ompthreads:2", "--quiet"];
+    rsph(&[&["run", case, full.to_str().unwrap()][..], &common].concat());
+    rsph(&[&["run", case, rest.to_str().unwrap(), "-partbegin:1", full.to_str().unwrap()][..], &common].concat());
+    let head = rsph::io::partdata::PartHead::read(rest.join("data/Part_Head.ibi4")).expect("head");
+    assert_eq!(head.first_part, 1, "Part_Head FirstPart");
+    assert!(!rest.join("data/Part_0000.bi4").exists(), "the restart wrote a Part 0");
+    let (a1, b1) = (part(&full, 1), part(&rest, 1));
+    assert_eq!((a1.time, &a1.pos, &a1.vel, &a1.rhop), (b1.time, &b1.pos, &b1.vel, &b1.rhop), "the restart's first PART is not the loaded state");
+    let (a, b) = (part(&full, 2), part(&rest, 2));
+    let dpos = max_diff(&a, &b, |p, i| p.pos[i].to_vec());
+    let dvel = max_diff(&a, &b, |p, i| p.vel[i].iter().map(|&v| f64::from(v)).collect());
+    let drho = max_diff(&a, &b, |p, i| vec![f64::from(p.rhop[i])]);
+    let vmax = a.vel.iter().map(|v| f64::from(v[0].hypot(v[2]))).fold(0.0, f64::max);
+    // RunPARTs.csv: Steps (since the previous PART) of PART 2.
+    let steps = |d: &Path| -> u64 {
+        let csv = std::fs::read_to_string(d.join("RunPARTs.csv")).expect("csv");
+        let row = csv.lines().find(|l| l.starts_with("2;")).expect("PART 2 row");
+        row.split(';').nth(2).and_then(|s| s.parse().ok()).expect("steps")
+    };
+    println!(
+        "restart at t = {:.6} s: Part_0002 at {:.9} / {:.9} s, steps {} / {}; max |dpos| {dpos:.2e} m, |dvel| {dvel:.2e} m/s (peak {vmax:.4}), |drhop| {drho:.2e}",
+        a1.time,
+        a.time,
+        b.time,
+        steps(&full),
+        steps(&rest)
+    );
+    assert_eq!(steps(&full), steps(&rest), "the restart took other time steps");
+    assert!((a.time - b.time).abs() < 1e-9, "times {} and {}", a.time, b.time);
+    // The Part stores f32 positions: 1e-3 dp (dp = 0.025) is far above their rounding and far
+    // below any difference in the physics.
+    assert!(dpos < 2.5e-5 && dvel < 1e-4 * vmax && drho < 1e-2, "the restarted run went elsewhere");
+    let log = std::fs::read_to_string(rest.join("Run.out")).expect("Run.out");
+    assert!(log.contains("PartBegin=1") && log.contains("Restarting from"), "Run.out does not say it restarted");
+}
+
+/// A Part of another case, or one that is not there, is refused with the file named.
+#[test]
+fn restart_refuses_a_part_of_another_case() {
+    let run = outdir("other");
+    rsph(&["run", case().to_str().unwrap(), run.to_str().unwrap(), "-tmax:0.01", "-tout:0.01", "--quiet"]);
+    let other = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml");
+    let args = |c: &Path, n: &str| -> Vec<String> {
+        ["rsph", "run", c.to_str().unwrap(), outdir("refused").to_str().unwrap(), &format!("-partbegin:{n}"), run.to_str().unwrap(), "-tmax:0.02"].iter().map(|s| s.to_string()).collect()
+    };
+    let e = format!("{:#}", rsph::cli::main_with(args(&other, "1")).expect_err("another case's Part was taken"));
+    println!("{e}");
+    assert!(e.contains("Part_Head.ibi4") && e.contains("mk block"), "{e}");
+    let e = format!("{:#}", rsph::cli::main_with(args(&case(), "7")).expect_err("a missing Part was taken"));
+    println!("{e}");
+    assert!(e.contains("Part_0007.bi4"), "{e}");
+}
+
+/// `-csvsep:1` (DualSPHysics' comma mode): Run.csv, RunPARTs.csv and the gauge CSVs use `,`
+/// between fields, with as many fields per row as their headers.
+#[test]
+fn csv_separator_option() {
+    let dir = outdir("csvsep");
+    let case = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml");
+    rsph(&["run", case.to_str().unwrap(), dir.to_str().unwrap(), "-tmax:0.002", "-tout:0.001", "-csvsep:1", "--quiet"]);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir).expect("run folder").filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x == "csv")).collect();
+    files.sort();
+    println!("{files:?}");
+    assert!(files.len() >= 4, "Run.csv, RunPARTs.csv and the gauges: {files:?}");
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("csv");
+        let rows: Vec<&str> = text.lines().filter(|l| !l.is_empty() && !l.starts_with("# ")).collect();
+        let n = rows[0].split(',').count();
+        // A `;` may remain inside a field: DualSPHysics swaps the thousands commas too (21;001).
+        assert!(n > 2, "{}: not comma-separated", f.display());
+        assert!(rows.iter().all(|r| r.split(',').count() == n), "{}: rows with other field counts than the header's {n}", f.display());
+    }
 }

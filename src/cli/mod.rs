@@ -48,23 +48,30 @@ pub enum Command {
 }
 
 /// `-name:value` → `--name=value`; `-name` (more than one letter) → `--name`. Negative
-/// numbers and single-letter flags are left alone.
+/// numbers and single-letter flags are left alone. `-partbegin:N DIR`, whose folder is the
+/// next word, becomes `--partbegin=N --partbegindir=DIR`.
 pub fn translate_dsph_args(args: impl IntoIterator<Item = String>) -> Vec<String> {
-    args.into_iter()
-        .map(|a| {
-            let is_dsph = a.starts_with('-')
-                && !a.starts_with("--")
-                && a.len() > 2
-                && a[1..].chars().next().is_some_and(|c| c.is_ascii_alphabetic());
-            if !is_dsph {
-                return a;
+    let mut out = Vec::new();
+    let mut it = args.into_iter();
+    while let Some(a) = it.next() {
+        let is_dsph = a.starts_with('-') && !a.starts_with("--") && a.len() > 2 && a[1..].chars().next().is_some_and(|c| c.is_ascii_alphabetic());
+        if !is_dsph {
+            out.push(a);
+            continue;
+        }
+        let t = match a[1..].split_once(':') {
+            Some((k, v)) => format!("--{}={v}", k.to_ascii_lowercase()),
+            None => format!("--{}", a[1..].to_ascii_lowercase()),
+        };
+        let dir_follows = t.starts_with("--partbegin=");
+        out.push(t);
+        if dir_follows {
+            if let Some(dir) = it.next() {
+                out.push(format!("--partbegindir={dir}"));
             }
-            match a[1..].split_once(':') {
-                Some((k, v)) => format!("--{}={v}", k.to_ascii_lowercase()),
-                None => format!("--{}", a[1..].to_ascii_lowercase()),
-            }
-        })
-        .collect()
+        }
+    }
+    out
 }
 
 pub fn main_with(args: Vec<String>) -> anyhow::Result<i32> {
@@ -94,5 +101,7 @@ mod tests {
             .collect();
         let t = translate_dsph_args(v);
         assert_eq!(t[4..], ["--save=all", "--tmax=0.1", "--svres", "-5", "--x", "-v"]);
+        let r: Vec<String> = ["rsph", "run", "out/Case", "out2", "-partbegin:80", "out/data", "-tmax:2"].iter().map(|s| s.to_string()).collect();
+        assert_eq!(translate_dsph_args(r)[4..], ["--partbegin=80", "--partbegindir=out/data", "--tmax=2"]);
     }
 }

@@ -50,7 +50,7 @@ pub struct Args {
     /// Laminar viscosity with this kinematic viscosity (m²/s).
     #[arg(long)]
     pub viscolam: Option<f64>,
-    /// Laminar+SPS viscosity (not implemented yet: refused).
+    /// Laminar+SPS viscosity with this kinematic viscosity (m²/s).
     #[arg(long)]
     pub viscolamsps: Option<f64>,
     /// Density diffusion: 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full.
@@ -73,12 +73,31 @@ pub struct Args {
     /// Output formats: a comma list of binx, info, vtk, csv, none (each may be +/- prefixed).
     #[arg(long)]
     pub sv: Option<String>,
+    /// CSV field separator: 0 `;` (default), 1 `,` (`-csvsep:1`).
+    #[arg(long, value_name = "0|1")]
+    pub csvsep: Option<u8>,
+    /// DBC boundaries (the default, and the only kind rsph has; accepted for scripts).
+    #[arg(long)]
+    pub dbc: bool,
+    /// mDBC boundaries: refused (rsph has DBC only).
+    #[arg(long, num_args = 0..=1, default_missing_value = "1")]
+    pub mdbc: Option<String>,
+    /// mDBC with no-slip: refused (rsph has DBC only).
+    #[arg(long = "mdbc_noslip", num_args = 0..=1, default_missing_value = "1")]
+    pub mdbc_noslip: Option<String>,
     /// Number of threads (DualSPHysics' spelling).
     #[arg(long)]
     pub ompthreads: Option<usize>,
     /// Number of threads (0 = all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Restart from PART BEGIN of an earlier run (DualSPHysics' `-partbegin:BEGIN[:FIRST] DIR`):
+    /// the new run's PARTs are numbered from FIRST (default BEGIN); FIRST 0 starts the clock at 0.
+    #[arg(long, value_name = "BEGIN[:FIRST]", requires = "partbegindir")]
+    pub partbegin: Option<String>,
+    /// The folder with the Part files to restart from (a run folder is taken for its `data/`).
+    #[arg(long, value_name = "DIR", requires = "partbegin")]
+    pub partbegindir: Option<PathBuf>,
     /// Stop after this many steps.
     #[arg(long)]
     pub nsteps: Option<u64>,
@@ -165,6 +184,14 @@ impl Args {
             opt.dirdataout = d.clone();
         }
         opt.save.svres = self.svres.map(|v| v != 0).unwrap_or(true);
+        opt.save.csv_comma = match self.csvsep {
+            None | Some(0) => false,
+            Some(1) => true,
+            Some(v) => bail!("-csvsep:{v}: use 0 (;) or 1 (,)"),
+        };
+        if self.mdbc.is_some() || self.mdbc_noslip.is_some() {
+            bail!("unsupported: mDBC boundaries (-mdbc, -mdbc_noslip); rsph has DBC only");
+        }
         if let Some(sv) = &self.sv {
             let s = &mut opt.save;
             for tok in sv.split(',').map(|t| t.trim().to_ascii_lowercase()).filter(|t| !t.is_empty()) {
@@ -205,6 +232,9 @@ pub fn run(a: Args) -> Result<i32> {
     let ov = a.overrides()?;
     let mut opt = a.options()?;
     let input = load_input(&a.case)?;
+    if let (Some(spec), Some(dir)) = (&a.partbegin, &a.partbegindir) {
+        opt.restart = Some(crate::restart::PartBegin::parse(spec, dir)?.load(&input.particles)?);
+    }
     for w in &input.case.warnings {
         eprintln!("{w}");
     }

@@ -477,7 +477,7 @@ impl GaugeItem {
 
     /// Appends the waiting rows to the CSV (header first, the file truncated on the first
     /// write of the run), in one write followed by a flush, so a crash leaves whole lines.
-    pub fn flush(&mut self, outdir: &Path) -> Result<()> {
+    pub fn flush(&mut self, outdir: &Path, csv_comma: bool) -> Result<()> {
         if self.rows.is_empty() {
             return Ok(());
         }
@@ -497,6 +497,7 @@ impl GaugeItem {
             std::fs::File::create(&path)
         }
         .with_context(|| format!("opening {}", path.display()))?;
+        let text = crate::output::csv::with_separator(&text, csv_comma);
         f.write_all(text.as_bytes()).and_then(|_| f.flush()).with_context(|| format!("writing {}", path.display()))?;
         self.file_started = true;
         self.rows_written += self.rows.len() as u64;
@@ -549,6 +550,8 @@ pub struct GaugeSystem {
     pub outdir: PathBuf,
     /// Wall time spent measuring and writing, s (SU-Gauges).
     pub timer: f64,
+    /// `-csvsep:1`: `,` between fields.
+    pub csv_comma: bool,
 }
 
 impl GaugeSystem {
@@ -567,7 +570,7 @@ impl GaugeSystem {
             std::fs::create_dir_all(&d).with_context(|| format!("creating {}", d.display()))?;
         }
         let index = FluidIndex::new(consts.domain_min, consts.domain_max, consts.h, consts.d3);
-        Ok(Some(GaugeSystem { items: configs.into_iter().map(GaugeItem::new).collect(), consts, index, outdir: outdir.to_path_buf(), timer: 0.0 }))
+        Ok(Some(GaugeSystem { items: configs.into_iter().map(GaugeItem::new).collect(), consts, index, outdir: outdir.to_path_buf(), timer: 0.0, csv_comma: false }))
     }
 
     /// Measures every gauge that is due at `t` (`JGaugeSystem::CalculeCpu`) on the fluid
@@ -584,7 +587,7 @@ impl GaugeSystem {
             if it.due(t) {
                 it.measure(t, &self.consts, &fluid, bound);
                 if it.pending() + 1 >= OUT_SIZE {
-                    it.flush(&self.outdir)?;
+                    it.flush(&self.outdir, self.csv_comma)?;
                 }
             }
         }
@@ -603,7 +606,7 @@ impl GaugeSystem {
     pub fn save_part(&mut self, cpart: u32) -> Result<()> {
         let t0 = std::time::Instant::now();
         for it in &mut self.items {
-            it.flush(&self.outdir)?;
+            it.flush(&self.outdir, self.csv_comma)?;
             if it.config.timing.savevtkpart {
                 it.save_vtk(&self.outdir, cpart)?;
             }
@@ -615,7 +618,7 @@ impl GaugeSystem {
     /// Writes the rows still waiting (end of run, or a failure).
     pub fn flush(&mut self) -> Result<()> {
         for it in &mut self.items {
-            it.flush(&self.outdir)?;
+            it.flush(&self.outdir, self.csv_comma)?;
         }
         Ok(())
     }

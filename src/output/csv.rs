@@ -3,6 +3,19 @@
 
 use super::format::{g, kint};
 
+/// `-csvsep:1`: DualSPHysics' JSaveCsv2 writes `;` and, in comma mode, swaps `;` and `,` in
+/// every text it adds (spec §4.7).
+pub fn with_separator(text: &str, comma: bool) -> std::borrow::Cow<'_, str> {
+    if !comma {
+        return text.into();
+    }
+    text.chars().map(|c| match c {
+        ';' => ',',
+        ',' => ';',
+        c => c,
+    }).collect::<String>().into()
+}
+
 pub const RUN_CSV_HEADER: &str = "#RunName;Rcode-VersionInfo;DateTime;Np;TSimul;TSeg;TTotal;MemCpu;MemGpu;MemGpuCells;Steps;GPIPS;PhysicalTime;PartFiles;PartsOut;MaxParticles;MaxCells;Hardware;RunMode;Configuration;Nbound;Nfixed;Dp;H;PartsOutRho;PartsOutVel;VA-Init;NL-Limits;NL-MakeSort;NL-SortData;NL-OutCheck;CF-PreForces;CF-PreMDBC;CF-Forces;SU-Shifting;SU-ComputeStep;SU-Floating;SU-Motion;SU-Periodic;SU-ResizeNp;SU-SavePart;SU-Chrono;SU-Moorings;SU-InOut;SU-Gauges;SU-FlexStruc";
 
 pub const PARTS_CSV_HEADER: &str = "Part;TimeStep [s];Steps;DTsMin;PartRuntime [s];NpSave;NpSim;NpNew;NpOut;NctSim;NpAlloc [X];NctAlloc [X];SimRuntime [s];NpbSim;NpfSim;NpNormal;NpOutPos;NpOutRho;NpOutMov;DtMin [s];DtMax [s];MemCPU [MiB];MemGPU [MiB];MemGPU_Cells [MiB];NpAlloc;NctAlloc";
@@ -160,6 +173,12 @@ impl RunRow {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn comma_mode_swaps_the_separators() {
+        assert_eq!(with_separator("a;b,c", true), "a,b;c");
+        assert_eq!(with_separator("a;b,c", false), "a;b,c");
+    }
 
     fn real(name: &str) -> Option<String> {
         let p = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/refdata/dsph-runs/dambreak2d_val_dp001/run")).join(name);

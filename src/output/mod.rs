@@ -29,11 +29,13 @@ pub struct SaveOptions {
     pub vtk: bool,
     pub csv: bool,
     pub svres: bool,
+    /// `-csvsep:1`: `,` between CSV fields instead of `;`.
+    pub csv_comma: bool,
 }
 
 impl Default for SaveOptions {
     fn default() -> Self {
-        SaveOptions { binx: true, vtk: false, csv: false, svres: true }
+        SaveOptions { binx: true, vtk: false, csv: false, svres: true, csv_comma: false }
     }
 }
 
@@ -51,13 +53,13 @@ pub struct RunOutput {
 
 impl RunOutput {
     /// Creates the folders and writes `Part_Head.ibi4`.
-    pub fn create(dir: &Path, dirdataout: &str, save: SaveOptions, id: RunId, scene: &Scene, ps: &ParticleSet) -> Result<RunOutput> {
+    pub fn create(dir: &Path, dirdataout: &str, save: SaveOptions, id: RunId, scene: &Scene, ps: &ParticleSet, first_part: u32) -> Result<RunOutput> {
         let data = dir.join(dirdataout);
         std::fs::create_dir_all(&data).with_context(|| format!("creating {}", data.display()))?;
         if save.vtk {
             std::fs::create_dir_all(dir.join("vtks")).with_context(|| format!("creating {}/vtks", dir.display()))?;
         }
-        let head = parts::head_item(scene, ps, &id);
+        let head = parts::head_item(scene, ps, &id, first_part);
         let out_root = parts::out_root(scene, ps, &id, id.nortimes);
         let o = RunOutput {
             dir: dir.to_path_buf(),
@@ -187,6 +189,7 @@ impl RunOutput {
             );
         }
         let path = self.data.join(format!("PartCsv_{cpart:04}.csv"));
+        let s = csv::with_separator(&s, self.save.csv_comma);
         crate::io::write_atomic(&path, |w| w.write_all(s.as_bytes())).with_context(|| format!("writing {}", path.display()))?;
         Ok(())
     }
@@ -210,7 +213,12 @@ impl RunOutput {
         if with_footer {
             s.push_str(csv::PARTS_CSV_FOOTER);
         }
-        self.write_text("RunPARTs.csv", &s)
+        self.write_csv("RunPARTs.csv", &s)
+    }
+
+    /// Writes a CSV file of the run folder atomically, with the run's field separator.
+    pub fn write_csv(&self, name: &str, text: &str) -> Result<()> {
+        self.write_text(name, &csv::with_separator(text, self.save.csv_comma))
     }
 }
 

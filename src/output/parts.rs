@@ -44,7 +44,7 @@ pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) ->
         peri_yinc: scene.periodic[1].unwrap_or_default(),
         peri_zinc: scene.periodic[2].unwrap_or_default(),
         axis_div: 0,
-        case_np: ps.len() as u64,
+        case_np: ps.case_np(),
         case_nfixed: ps.count(BlockKind::Fixed),
         case_nmoving: ps.count(BlockKind::Moving),
         case_nfloat: ps.count(BlockKind::Floating),
@@ -69,7 +69,7 @@ pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) ->
 /// The `CaseNp`..`CaseNfluid` values that close the Part_Head and PartOut roots.
 fn case_counts(ps: &ParticleSet) -> [(&'static str, Value); 5] {
     [
-        ("CaseNp", Value::Ullong(ps.len() as u64)),
+        ("CaseNp", Value::Ullong(ps.case_np())),
         ("CaseNfixed", Value::Ullong(ps.count(BlockKind::Fixed))),
         ("CaseNmoving", Value::Ullong(ps.count(BlockKind::Moving))),
         ("CaseNfloat", Value::Ullong(ps.count(BlockKind::Floating))),
@@ -78,7 +78,7 @@ fn case_counts(ps: &ParticleSet) -> [(&'static str, Value); 5] {
 }
 
 /// `Part_Head.ibi4` root item (spec §5.5, order of the real file).
-pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId) -> Item {
+pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId, first_part: u32) -> Item {
     use Value::*;
     let mut it = Item::new("JPartDataHead");
     let vals: Vec<(&str, Value)> = vec![
@@ -90,7 +90,7 @@ pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId) -> Item {
         ("Data2d", Bool(scene.dim == Dim::D2)),
         ("Data2dPosY", Double(scene.posy2d)),
         ("Npiece", Uint(1)),
-        ("FirstPart", Uint(0)),
+        ("FirstPart", Uint(first_part)),
         ("CasePosMin", Double3(scene.case_min)),
         ("CasePosMax", Double3(scene.case_max)),
         ("NpDynamic", Bool(false)),
@@ -158,13 +158,19 @@ pub struct PartStats {
     pub npbout: u32,
     pub npf: u32,
     pub cpualloc: i64,
+    /// Symplectic runs: the dt of the next step, which a restart needs.
+    pub symplectic_dt_pre: Option<f64>,
 }
 
 impl PartStats {
     pub fn values(&self, nortimes: bool) -> Vec<(String, Value)> {
         use Value::*;
-        let v: Vec<(&str, Value)> = vec![
-            ("NpTotal", Ullong(self.np_total)),
+        let mut v: Vec<(&str, Value)> = vec![("NpTotal", Ullong(self.np_total))];
+        // DualSPHysics puts it between NpTotal and the statistics (JSph::SavePartData).
+        if let Some(dt) = self.symplectic_dt_pre {
+            v.push(("SymplecticDtPre", Double(dt)));
+        }
+        v.extend([
             ("dtmean", Double(self.dtmean)),
             ("dtmin", Double(self.dtmin)),
             ("dtmax", Double(self.dtmax)),
@@ -185,7 +191,7 @@ impl PartStats {
             ("npbper", Uint(0)),
             ("npfper", Uint(0)),
             ("cpualloc", Llong(self.cpualloc)),
-        ];
+        ]);
         v.into_iter().map(|(n, x)| (n.to_string(), x)).collect()
     }
 }

@@ -413,6 +413,23 @@ pub struct Solver {
 
 impl Solver {
     pub fn new(scene: Scene, ps: &ParticleSet) -> Result<Solver> {
+        Self::build(scene, ps, true)
+    }
+
+    /// A solver continuing a run at `time` from the particles of one of its Parts (`-partbegin`):
+    /// densities are the Part's, also with phases (DualSPHysics resets them to the phase ρ0 there
+    /// too, which would throw away the state being restarted), and a Symplectic run takes the
+    /// Part's next dt.
+    pub fn resume(scene: Scene, ps: &ParticleSet, time: f64, symplectic_dt_pre: Option<f64>) -> Result<Solver> {
+        let mut s = Self::build(scene, ps, false)?;
+        s.time = time;
+        if let Some(dt) = symplectic_dt_pre {
+            s.dt_pre = dt;
+        }
+        Ok(s)
+    }
+
+    fn build(scene: Scene, ps: &ParticleSet, phase_rho0: bool) -> Result<Solver> {
         let d3 = scene.dim == Dim::D3;
         let h = scene.h;
         let grid = Grid::new(scene.domain_min, scene.domain_max, 2.0 * h, d3);
@@ -465,10 +482,12 @@ impl Solver {
         let mut fluid = Group::from_set(ps, |k| k == BlockKind::Fluid, mp.map(|m| &m.block_phase[..]));
         let nn = mp.map(|m| {
             // DualSPHysics' LoadMultiphaseData: every fluid particle starts at its phase's ρ0.
-            for (r, &k) in fluid.rho.iter_mut().zip(&fluid.phase) {
-                *r = m.phases[k as usize].rho0 as f32;
+            if phase_rho0 {
+                for (r, &k) in fluid.rho.iter_mut().zip(&fluid.phase) {
+                    *r = m.phases[k as usize].rho0 as f32;
+                }
+                fluid.rho_m.copy_from_slice(&fluid.rho);
             }
-            fluid.rho_m.copy_from_slice(&fluid.rho);
             let khc = 2.0 * h * scene.ddt_value;
             let unit = TermConsts { ddt_khc: 1.0, ..tc };
             let consts = NnConsts {
