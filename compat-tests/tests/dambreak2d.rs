@@ -6,7 +6,8 @@
 //! `Pos` of the Part files, read back through `PartData::read`.
 //!
 //! Long (~1 s of simulated time, ~31,000 steps on 21,001 particles): `#[ignore]`d; run with
-//! `cargo test -p compat-tests --release --test dambreak2d -- --ignored --nocapture`.
+//! `cargo test -p compat-tests --release --test dambreak2d -- --ignored --nocapture`. The
+//! default run continues DualSPHysics' own run from its Part at 0.25 s for 0.05 s instead.
 
 use std::time::Instant;
 
@@ -31,6 +32,48 @@ fn read_front_csv(path: &std::path::Path) -> Vec<Row> {
             Some(Row { part: f.first()?.parse().ok()?, time: f.get(1)?.parse().ok()?, front: f.get(4)?.parse().ok()?, column: f.get(5)?.parse().ok()? })
         })
         .collect()
+}
+
+/// FrontX and ColumnHeightZ of a Part (the definitions above).
+fn front_and_column(pd: &PartData, fluid_first: u32) -> (f64, f64) {
+    let (mut front, mut column) = (f64::MIN, f64::MIN);
+    for (q, &id) in pd.pos.iter().zip(&pd.idp) {
+        if id >= fluid_first {
+            front = front.max(q[0]);
+            if q[0] < 0.05 {
+                column = column.max(q[2]);
+            }
+        }
+    }
+    (front, column)
+}
+
+/// rsph continues the real DualSPHysics run from its own Part_0025 (t = 0.25 s, the front
+/// running along the floor): `-partbegin:25` on DualSPHysics' data folder and the real
+/// GenCase output. Started from the same state, the two solvers must stay together step for
+/// step: the same PART times and front and column within dp/10 for the next 0.05 s.
+#[test]
+fn continues_the_dualsphysics_run_from_its_part() {
+    let Some(refdir) = shared_or_skip("refdata/dsph-runs/dambreak2d_val_dp001") else { return };
+    let want = read_front_csv(&refdir.join("post/front.csv"));
+    let out = std::env::temp_dir().join(format!("rsph-dambreak2d-restart-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let arg = |p: &std::path::Path| p.to_str().expect("path").to_string();
+    let args = ["rsph".into(), "run".into(), arg(&refdir.join("gencase/CaseDambreakVal2D")), arg(&out), "-partbegin:25".into(), arg(&refdir.join("run/data")), "-tmax:0.3".into(), "-tout:0.01".into(), "--quiet".into()];
+    assert_eq!(rsph::cli::main_with(args.to_vec()).expect("rsph run -partbegin"), 0);
+    let fluid_first = load_input(&refdir.join("gencase/CaseDambreakVal2D")).expect("GenCase output").particles.nbound() as u32;
+    let mut n = 0;
+    for r in want.iter().filter(|r| (25..=30).contains(&r.part)) {
+        let pd = PartData::read(out.join(format!("data/Part_{:04}.bi4", r.part))).expect("Part");
+        let (front, column) = front_and_column(&pd, fluid_first);
+        let (df, dc) = (front - r.front, column - r.column);
+        println!("Part {:04}: t {:.6} / {:.6} s, front {front:.5} / {:.5} ({df:+.1e}), column {column:.5} / {:.5} ({dc:+.1e})", r.part, pd.time, r.time, r.front, r.column);
+        assert!((pd.time - r.time).abs() < 1e-4, "Part {} at t = {} s, DualSPHysics {}", r.part, pd.time, r.time);
+        assert!(df.abs() <= 1e-3 && dc.abs() <= 1e-3, "Part {}: front {df:+e} m, column {dc:+e} m from DualSPHysics", r.part);
+        n += 1;
+    }
+    assert_eq!(n, 6, "Parts 25..30 compared");
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 #[test]
@@ -60,17 +103,7 @@ fn dambreak2d_front_and_column_match_dualsphysics() {
             continue;
         }
         let pd = PartData::read(&p).expect("Part file reads back");
-        let mut front = f64::MIN;
-        let mut column = f64::MIN;
-        for (i, q) in pd.pos.iter().enumerate() {
-            if pd.idp[i] < fluid_first {
-                continue;
-            }
-            front = front.max(q[0]);
-            if q[0] < 0.05 {
-                column = column.max(q[2]);
-            }
-        }
+        let (front, column) = front_and_column(&pd, fluid_first);
         ours.push((pd.time, front));
         assert!((pd.time - r.time).abs() < 2e-4, "Part {} at t={} vs DualSPHysics t={}", r.part, pd.time, r.time);
         let (df, dc) = (front - r.front, column - r.column);
