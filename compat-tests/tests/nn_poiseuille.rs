@@ -75,20 +75,25 @@ fn run(name: &str, text: &str, ov: Overrides, times: &[f64]) -> Run {
         input.particles.blocks.iter().filter(|b| b.kind == BlockKind::Fluid).map(|b| (b.mk, b.begin as u32..(b.begin + b.count) as u32)).collect();
     let all = blocks.iter().map(|b| b.1.start).min().expect("fluid")..blocks.iter().map(|b| b.1.end).max().expect("fluid");
     let t0 = std::time::Instant::now();
-    let mut s = Solver::new(scene, &input.particles).expect("solver");
-    let nf = s.fluid.len();
-    let dp = input.constants.dp;
-    let mut snaps = Vec::new();
-    for &t in times {
-        while s.time < t - 1e-9 {
-            s.step().expect("step");
+    // Stepping inside a pool, as the runner does: called from outside one, every parallel loop
+    // of a step would hand its work to another thread and wait (two context switches each).
+    let pool = rayon::ThreadPoolBuilder::new().build().expect("thread pool");
+    pool.install(|| {
+        let mut s = Solver::new(scene, &input.particles).expect("solver");
+        let nf = s.fluid.len();
+        let dp = input.constants.dp;
+        let mut snaps = Vec::new();
+        for &t in times {
+            while s.time < t - 1e-9 {
+                s.step().expect("step");
+            }
+            let per = blocks.iter().map(|(mk, r)| (*mk, binned_profile(&s, dp, r.clone()))).collect();
+            snaps.push((s.time, binned_profile(&s, dp, all.clone()), per));
         }
-        let per = blocks.iter().map(|(mk, r)| (*mk, binned_profile(&s, dp, r.clone()))).collect();
-        snaps.push((s.time, binned_profile(&s, dp, all.clone()), per));
-    }
-    assert_eq!(s.fluid.len(), nf, "fluid particles lost");
-    println!("{name}: {} steps to t = {:.4} s in {:.1} s wall ({})", s.nstep, s.time, t0.elapsed().as_secs_f64(), s.instance_name());
-    Run { snaps, steps: s.nstep, wall: t0.elapsed().as_secs_f64() }
+        assert_eq!(s.fluid.len(), nf, "fluid particles lost");
+        println!("{name}: {} steps to t = {:.4} s in {:.1} s wall ({})", s.nstep, s.time, t0.elapsed().as_secs_f64(), s.instance_name());
+        Run { snaps, steps: s.nstep, wall: t0.elapsed().as_secs_f64() }
+    })
 }
 
 /// DualSPHysics' profile rows (mk, z, u) at the saved time nearest `t`.
@@ -329,9 +334,12 @@ fn narrowed(text: &str, len: f64) -> String {
 /// τ_y/ρ = 0.04 against ideal Bingham: the published law needs m of about 2000 before its own
 /// steady plug is within 5% of the ideal one (2.95% at m = 3000, from [`steady_layers`]); the
 /// plug viscosity m·τ_y then sets dt near 1.6e-6 s, so the channel is 0.1 m long (8 particles
-/// per row, 846 in all) and dp = 0.0125 (the sheared layers 8 dp thick).
+/// per row, 846 in all) and dp = 0.0125 (the sheared layers 8 dp thick). Not met yet: measured
+/// RMS 10.2% and plug +11.8% against ideal Bingham (8.0% / +8.6% against the law's own steady
+/// solution, which the same law at m = 100 and this dp follows within 1.7%: the sharp m = 3000
+/// law is resolution-limited here).
 #[test]
-#[ignore = "a Bingham channel with m = 3000, 1.6 million steps (about 35 minutes on one thread)"]
+#[ignore = "a Bingham channel with m = 3000, 1.9 million steps (about an hour on one thread); fails: 10.2% RMS, +11.8% plug measured"]
 fn bingham_published_tau004_matches_ideal() {
     let Some(text) = case_text() else { return };
     let e = bingham_run(&narrowed(&text, 0.1), DP / 2.0, 0.04, 3000.0, HbpLaw::Published, Overrides::default(), 2.5);

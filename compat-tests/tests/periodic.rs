@@ -29,10 +29,15 @@ fn run(gx: Option<f64>, tmax: f64) -> (Solver, Vec<(u32, f64, f64)>) {
     let scene = Scene::new(&input.case, &input.constants, &input.particles, &ov).expect("scene");
     let ps = &input.particles;
     let init: Vec<(u32, f64, f64)> = (0..ps.len()).filter(|&i| ps.kind_of(i) == BlockKind::Fluid).map(|i| (ps.idp[i], ps.pos[i][0], ps.pos[i][2])).collect();
-    let mut s = Solver::new(scene, ps).expect("solver");
-    while s.time < tmax {
-        s.step().expect("step");
-    }
+    // In a pool, as the runner steps (see nn_poiseuille.rs).
+    let pool = rayon::ThreadPoolBuilder::new().build().expect("thread pool");
+    let s = pool.install(|| {
+        let mut s = Solver::new(scene, ps).expect("solver");
+        while s.time < tmax {
+            s.step().expect("step");
+        }
+        s
+    });
     (s, init)
 }
 
