@@ -79,42 +79,6 @@ fn f32s(b: &IOBuffer) -> Vec<f32> {
     }
 }
 
-/// The text lines of a legacy binary VTK (binary blocks skipped by the sizes the lines declare).
-fn legacy_header_lines(b: &[u8]) -> Vec<String> {
-    let size = |t: &str| match t {
-        "unsigned_char" | "char" => 1,
-        "short" | "unsigned_short" => 2,
-        "double" => 8,
-        _ => 4,
-    };
-    let num = |t: &str| t.parse::<usize>().unwrap();
-    let (mut lines, mut pos, mut n, mut ss) = (Vec::new(), 0usize, 0usize, 0usize);
-    while pos < b.len() {
-        let end = pos + b[pos..].iter().position(|&c| c == b'\n').expect("newline");
-        let line = String::from_utf8(b[pos..end].to_vec()).expect("ascii line");
-        pos = end + 1;
-        let w: Vec<&str> = line.split(' ').collect();
-        let block = match w[0] {
-            "POINTS" => {
-                n = num(w[1]);
-                n * 12
-            }
-            "VERTICES" => num(w[2]) * 4,
-            "SCALARS" => {
-                ss = size(w[2]) * w.get(3).map_or(1, |c| num(c));
-                0
-            }
-            "LOOKUP_TABLE" => n * ss,
-            _ if w.len() == 4 && w[2] == n.to_string() => num(w[1]) * n * size(w[3]),
-            _ => 0,
-        };
-        lines.push(line);
-        if block > 0 {
-            pos += block + 1;
-        }
-    }
-    lines
-}
 
 // ------------------------------------------------------------------------------------------------------------
 // partvtk
@@ -160,8 +124,8 @@ fn partvtk_reproduces_real_partvtk_files() {
             .join(format!("post/particles/PartFluid_{part:04}.vtk"));
         let (a, b) = (std::fs::read(&real).unwrap(), std::fs::read(&ours).unwrap());
         assert_eq!(
-            legacy_header_lines(&b),
-            legacy_header_lines(&a),
+            rsph::io::vtk::legacy_lines(&b).expect("our file layout"),
+            rsph::io::vtk::legacy_lines(&a).expect("real file layout"),
             "{run} Part {part}: header lines"
         );
         // Values matched by Idp (independent of the particle order).

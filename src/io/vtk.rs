@@ -399,6 +399,50 @@ fn xml_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// Text lines of a legacy binary VTK file: walks the header lines and skips each binary block by
+/// the size its header line declares, checking a newline follows it. A small reader of the
+/// layout, independent of the writers above, for tests comparing files with PartVTK's. `None`
+/// for a file that is not legacy binary POLYDATA of that layout.
+pub fn legacy_lines(b: &[u8]) -> Option<Vec<String>> {
+    let size = |t: &str| match t {
+        "unsigned_char" | "char" => 1,
+        "short" | "unsigned_short" => 2,
+        "double" => 8,
+        _ => 4,
+    };
+    let num = |t: Option<&&str>| t?.parse::<usize>().ok();
+    let mut lines = Vec::new();
+    let (mut pos, mut n, mut scalar_size) = (0, 0, 0);
+    while pos < b.len() {
+        let end = pos + b[pos..].iter().position(|&c| c == b'\n')?;
+        let line = String::from_utf8(b[pos..end].to_vec()).ok()?;
+        pos = end + 1;
+        let w: Vec<&str> = line.split(' ').collect();
+        let block = match w[0] {
+            "POINTS" => {
+                n = num(w.get(1))?;
+                n * 12
+            }
+            "VERTICES" => num(w.get(2))? * 4,
+            "SCALARS" => {
+                scalar_size = size(w.get(2)?) * if w.len() > 3 { num(w.get(3))? } else { 1 };
+                0
+            }
+            "LOOKUP_TABLE" => n * scalar_size,
+            _ if w.len() == 4 && w[2] == n.to_string() => num(w.get(1))? * n * size(w[3]),
+            _ => 0,
+        };
+        lines.push(line);
+        if block > 0 {
+            if b.get(pos + block) != Some(&b'\n') {
+                return None;
+            }
+            pos += block + 1;
+        }
+    }
+    Some(lines)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -527,50 +571,6 @@ mod tests {
         std::fs::remove_dir_all(dir).ok();
     }
 
-    /// Text lines of a legacy binary file: walks the header lines and skips each binary block by the size
-    /// its header line declares (our own small reader, independent of the writer).
-    fn legacy_lines(b: &[u8]) -> Vec<String> {
-        let size = |t: &str| match t {
-            "unsigned_char" | "char" => 1,
-            "short" | "unsigned_short" => 2,
-            "double" => 8,
-            _ => 4,
-        };
-        let num = |t: &str| t.parse::<usize>().unwrap();
-        let mut lines = Vec::new();
-        let (mut pos, mut n, mut scalar_size) = (0, 0, 0);
-        while pos < b.len() {
-            let end = pos + b[pos..].iter().position(|&c| c == b'\n').expect("newline");
-            let line = String::from_utf8(b[pos..end].to_vec()).expect("ascii header line");
-            pos = end + 1;
-            let w: Vec<&str> = line.split(' ').collect();
-            let block = match w[0] {
-                "POINTS" => {
-                    n = num(w[1]);
-                    n * 12
-                }
-                "VERTICES" => num(w[2]) * 4,
-                "SCALARS" => {
-                    scalar_size = size(w[2]) * w.get(3).map_or(1, |c| num(c));
-                    0
-                }
-                "LOOKUP_TABLE" => n * scalar_size,
-                _ if w.len() == 4 && w[2] == n.to_string() => num(w[1]) * n * size(w[3]),
-                _ => 0,
-            };
-            lines.push(line);
-            if block > 0 {
-                assert_eq!(
-                    b.get(pos + block),
-                    Some(&b'\n'),
-                    "binary block not followed by a newline after {:?}",
-                    lines.last()
-                );
-                pos += block + 1;
-            }
-        }
-        lines
-    }
 
     /// The real PartVTK output, read by vtkio and written again with our writer, is reproduced byte for byte.
     #[test]
@@ -626,8 +626,8 @@ mod tests {
                 format!("Press 1 {n} float"),
                 format!("Type 1 {n} unsigned_char"),
             ];
-            assert_eq!(legacy_lines(&a), expected_lines, "{rel}: real header");
-            assert_eq!(legacy_lines(&b), expected_lines, "ours");
+            assert_eq!(legacy_lines(&a).expect("real file layout"), expected_lines, "{rel}: real header");
+            assert_eq!(legacy_lines(&b).expect("our file layout"), expected_lines, "ours");
             assert!(
                 a == b,
                 "{rel}: bytes differ (len {} vs {})",
@@ -661,8 +661,10 @@ mod tests {
         )
         .unwrap();
         let b = std::fs::read(&f).unwrap();
+        // A block cut short is not the layout.
+        assert_eq!(legacy_lines(&b[..b.len() - 2]), None);
         assert_eq!(
-            legacy_lines(&b)[7..],
+            legacy_lines(&b).expect("our file layout")[7..],
             [
                 "SCALARS Vel float 3".to_string(),
                 "LOOKUP_TABLE default".into()
