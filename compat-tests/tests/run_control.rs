@@ -152,7 +152,8 @@ fn restart_from_a_part_continues_the_run() {
     assert!(log.contains("PartBegin=1") && log.contains("Restarting from"), "Run.out does not say it restarted");
 }
 
-/// A Part of another case, or one that is not there, is refused with the file named.
+/// A Part of another case, one that is not there, or a restart into the run's own folder is
+/// refused with the file named.
 #[test]
 fn restart_refuses_a_part_of_another_case() {
     let run = outdir("other");
@@ -167,6 +168,13 @@ fn restart_refuses_a_part_of_another_case() {
     let e = format!("{:#}", rsph::cli::main_with(args(&case(), "7")).expect_err("a missing Part was taken"));
     println!("{e}");
     assert!(e.contains("Part_0007.bi4"), "{e}");
+    // Into the folder of the run being restarted: refused, and nothing there is touched.
+    let before = std::fs::read(run.join("Run.out")).expect("Run.out");
+    let into_itself: Vec<String> = ["rsph", "run", case().to_str().unwrap(), run.to_str().unwrap(), "-partbegin:1", run.to_str().unwrap()].iter().map(|s| s.to_string()).collect();
+    let e = format!("{:#}", rsph::cli::main_with(into_itself).expect_err("a restart over its own run was taken"));
+    println!("{e}");
+    assert!(e.contains("own OUTDIR"), "{e}");
+    assert_eq!(std::fs::read(run.join("Run.out")).expect("Run.out"), before, "Run.out of the restarted run changed");
 }
 
 /// `-csvsep:1` (DualSPHysics' comma mode): Run.csv, RunPARTs.csv and the gauge CSVs use `,`

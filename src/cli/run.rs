@@ -233,7 +233,15 @@ pub fn run(a: Args) -> Result<i32> {
     let mut opt = a.options()?;
     let input = load_input(&a.case)?;
     if let (Some(spec), Some(dir)) = (&a.partbegin, &a.partbegindir) {
-        opt.restart = Some(crate::restart::PartBegin::parse(spec, dir)?.load(&input.particles)?);
+        let r = crate::restart::PartBegin::parse(spec, dir)?.load(&input.particles)?;
+        // Nothing of the earlier run may be overwritten (its Run.out, PartInfo, gauge CSVs).
+        let same = |p: &std::path::Path| p.canonicalize().ok();
+        if let (Some(from), Some(to)) = (r.file.parent().and_then(same), same(&a.outdir.join(&opt.dirdataout))) {
+            if from == to {
+                bail!("-partbegin: {} is the run being restarted; give the restart its own OUTDIR", a.outdir.display());
+            }
+        }
+        opt.restart = Some(r);
     }
     for w in &input.case.warnings {
         eprintln!("{w}");
