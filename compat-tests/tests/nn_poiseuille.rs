@@ -323,6 +323,16 @@ fn bingham_published_matches_ideal() {
     assert!(e[0].0 < 0.05 && e[0].1.abs() < 0.05, "against ideal Bingham {:?}", e[0]);
 }
 
+/// DualSPHysics' own form (the case as DualSPHysics users write it, SPH gradient) with m = 600,
+/// which is the published law's m = 300 in effect, against ideal Bingham at τ_y/ρ = 0.02.
+#[test]
+#[ignore = "one Bingham channel with m = 600 (about 6 minutes)"]
+fn bingham_dualsphysics_form_matches_ideal() {
+    let Some(text) = case_text() else { return };
+    let e = bingham_run(&text, DP, 0.02, 600.0, HbpLaw::DualSphysics, Overrides::default(), 5.0);
+    assert!(e[0].0 < 0.05 && e[0].1.abs() < 0.05, "against ideal Bingham {:?}", e[0]);
+}
+
 /// The case text with the periodic channel `len` metres long instead of 2 (the flow is uniform
 /// along x, so a short period changes only the averaging; it must stay longer than the kernel).
 fn narrowed(text: &str, len: f64) -> String {
