@@ -326,7 +326,7 @@ fn bingham_published_matches_ideal() {
 /// DualSPHysics' own form (the case as DualSPHysics users write it, SPH gradient) with m = 600,
 /// which is the published law's m = 300 in effect, against ideal Bingham at τ_y/ρ = 0.02.
 #[test]
-#[ignore = "one Bingham channel with m = 600 (about 6 minutes)"]
+#[ignore = "one Bingham channel with m = 600 (about 3 minutes)"]
 fn bingham_dualsphysics_form_matches_ideal() {
     let Some(text) = case_text() else { return };
     let e = bingham_run(&text, DP, 0.02, 600.0, HbpLaw::DualSphysics, Overrides::default(), 5.0);
