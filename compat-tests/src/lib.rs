@@ -22,6 +22,13 @@ pub fn shared_or_skip(sub: &str) -> Option<PathBuf> {
     }
 }
 
+/// Runs the CLI exactly as a script would (DualSPHysics-style options) and returns its exit
+/// code; an error fails the test with its whole context.
+pub fn rsph_cli(args: &[&str]) -> i32 {
+    let v: Vec<String> = std::iter::once("rsph").chain(args.iter().copied()).map(String::from).collect();
+    rsph::cli::main_with(v).unwrap_or_else(|e| panic!("rsph {args:?} failed: {e:#}"))
+}
+
 /// `(kind, mk, count)` blocks of a GenCase output xml's `<execution><particles>`.
 pub fn gencase_blocks(xml: &Path) -> anyhow::Result<Vec<(String, u16, u64)>> {
     let case = rsph::case::Case::load(xml)?;

@@ -59,8 +59,8 @@ fn continues_the_dualsphysics_run_from_its_part() {
     let out = std::env::temp_dir().join(format!("rsph-dambreak2d-restart-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let arg = |p: &std::path::Path| p.to_str().expect("path").to_string();
-    let args = ["rsph".into(), "run".into(), arg(&refdir.join("gencase/CaseDambreakVal2D")), arg(&out), "-partbegin:25".into(), arg(&refdir.join("run/data")), "-tmax:0.3".into(), "-tout:0.01".into(), "--quiet".into()];
-    assert_eq!(rsph::cli::main_with(args.to_vec()).expect("rsph run -partbegin"), 0);
+    let (case, data, o) = (arg(&refdir.join("gencase/CaseDambreakVal2D")), arg(&refdir.join("run/data")), arg(&out));
+    assert_eq!(compat_tests::rsph_cli(&["run", &case, &o, "-partbegin:25", &data, "-tmax:0.3", "-tout:0.01", "--quiet"]), 0);
     let fluid_first = load_input(&refdir.join("gencase/CaseDambreakVal2D")).expect("GenCase output").particles.nbound() as u32;
     let mut n = 0;
     for r in want.iter().filter(|r| (25..=30).contains(&r.part)) {

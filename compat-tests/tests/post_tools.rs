@@ -24,14 +24,7 @@ fn scratch(tag: &str) -> PathBuf {
     d
 }
 
-/// Runs the CLI exactly as a script would (DualSPHysics-style options), returns the exit code.
-fn rsph(args: &[&str]) -> i32 {
-    let v: Vec<String> = std::iter::once("rsph")
-        .chain(args.iter().copied())
-        .map(String::from)
-        .collect();
-    rsph::cli::main_with(v).unwrap_or_else(|e| panic!("rsph {args:?} failed: {e:#}"))
-}
+use compat_tests::rsph_cli as rsph;
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()

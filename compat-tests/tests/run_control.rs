@@ -92,19 +92,11 @@ fn interrupt_flag_writes_a_last_part_and_stops() {
 }
 
 fn rsph(args: &[&str]) {
-    let v: Vec<String> = std::iter::once("rsph").chain(args.iter().copied()).map(String::from).collect();
-    let code = rsph::cli::main_with(v).unwrap_or_else(|e| panic!("rsph {args:?}: {e:#}"));
-    assert_eq!(code, 0, "rsph {args:?}");
+    assert_eq!(compat_tests::rsph_cli(args), 0, "rsph {args:?}");
 }
 
 fn part(dir: &Path, n: u32) -> PartData {
     PartData::read(dir.join(format!("data/Part_{n:04}.bi4"))).expect("Part")
-}
-
-/// The largest difference of a field between two Parts of the same particles.
-fn max_diff(a: &PartData, b: &PartData, f: impl Fn(&PartData, usize) -> Vec<f64>) -> f64 {
-    assert_eq!(a.idp, b.idp, "not the same particles");
-    (0..a.idp.len()).map(|i| f(a, i).iter().zip(f(b, i)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
 }
 
 /// The two-phase channel (Symplectic, periodic, HBP) to 0.2 s in one go, and again from its
@@ -125,10 +117,13 @@ fn restart_from_a_part_continues_the_run() {
     let (a1, b1) = (part(&full, 1), part(&rest, 1));
     assert_eq!((a1.time, &a1.pos, &a1.vel, &a1.rhop), (b1.time, &b1.pos, &b1.vel, &b1.rhop), "the restart's first PART is not the loaded state");
     let (a, b) = (part(&full, 2), part(&rest, 2));
-    let dpos = max_diff(&a, &b, |p, i| p.pos[i].to_vec());
-    let dvel = max_diff(&a, &b, |p, i| p.vel[i].iter().map(|&v| f64::from(v)).collect());
-    let drho = max_diff(&a, &b, |p, i| vec![f64::from(p.rhop[i])]);
     let vmax = a.vel.iter().map(|v| f64::from(v[0].hypot(v[2]))).fold(0.0, f64::max);
+    // `rsph compare`'s diff of the Parts both folders hold (1 and 2), matched by Idp. The Part
+    // stores f32 positions: 1e-3 dp (dp = 0.025) is far above their rounding and far below any
+    // difference in the physics; no particle may be unmatched.
+    let tols: Vec<(String, f64)> = [("pos", 2.5e-5), ("vel", 1e-4 * vmax), ("rhop", 1e-2), ("np", 0.0)].map(|(v, t)| (v.to_string(), t)).to_vec();
+    let rep = rsph::post::compare::compare(&full, &rest, &tols).expect("compare");
+    print!("{}", rep.text());
     // RunPARTs.csv: Steps (since the previous PART) of PART 2.
     let steps = |d: &Path| -> u64 {
         let csv = std::fs::read_to_string(d.join("RunPARTs.csv")).expect("csv");
@@ -136,7 +131,7 @@ fn restart_from_a_part_continues_the_run() {
         row.split(';').nth(2).and_then(|s| s.parse().ok()).expect("steps")
     };
     println!(
-        "restart at t = {:.6} s: Part_0002 at {:.9} / {:.9} s, steps {} / {}; max |dpos| {dpos:.2e} m, |dvel| {dvel:.2e} m/s (peak {vmax:.4}), |drhop| {drho:.2e}",
+        "restart at t = {:.6} s: Part_0002 at {:.9} / {:.9} s, steps {} / {} (peak speed {vmax:.4} m/s)",
         a1.time,
         a.time,
         b.time,
@@ -145,9 +140,8 @@ fn restart_from_a_part_continues_the_run() {
     );
     assert_eq!(steps(&full), steps(&rest), "the restart took other time steps");
     assert!((a.time - b.time).abs() < 1e-9, "times {} and {}", a.time, b.time);
-    // The Part stores f32 positions: 1e-3 dp (dp = 0.025) is far above their rounding and far
-    // below any difference in the physics.
-    assert!(dpos < 2.5e-5 && dvel < 1e-4 * vmax && drho < 1e-2, "the restarted run went elsewhere");
+    assert_eq!(rep.parts_compared, 2, "Parts 1 and 2 compared");
+    assert!(rep.ok(), "the restarted run went elsewhere");
     let log = std::fs::read_to_string(rest.join("Run.out")).expect("Run.out");
     assert!(log.contains("PartBegin=1") && log.contains("Restarting from"), "Run.out does not say it restarted");
 }
