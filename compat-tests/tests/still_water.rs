@@ -53,7 +53,6 @@ fn check_still_water(tag: &str, width: f64, depth: f64, dp: f64, tmax: f64, vmax
     let pd = PartData::read(&last).expect("our Part file reads back");
     assert_eq!(pd.npok(), np0, "particles lost");
     let nb = input.particles.nbound() as u32;
-    let fluid: Vec<usize> = (0..pd.npok()).filter(|&i| pd.idp[i] >= nb).collect();
     // The surface: top fluid particle + dp/2 (GenCase's hydrostatic initial density uses it).
     let ztop0 = input.particles.pos.iter().zip(&input.particles.idp).filter(|(_, &id)| id >= nb).map(|(p, _)| p[2]).fold(f64::MIN, f64::max);
     let surface = ztop0 + 0.5 * dp;
@@ -102,7 +101,8 @@ fn check_still_water(tag: &str, width: f64, depth: f64, dp: f64, tmax: f64, vmax
         println!("  {:.3}-{:.3}        {:10.2}    {:10.2}   {:+.4}", surface - z1, surface - z0, p_mean, want, rel);
         worst = worst.max(rel.abs());
     }
-    let vmax = fluid.iter().map(|&i| pd.vel[i].iter().map(|v| (*v as f64).powi(2)).sum::<f64>().sqrt()).fold(0.0, f64::max);
+    // The last Part's largest fluid speed, from the statistics taken above.
+    let vmax = stats.last().expect("Parts")[1];
     let vref = (g * depth).sqrt();
     println!("  worst band pressure error {:.4}; max speed {:.5} m/s = {:.4} % of sqrt(gH) = {:.4} m/s", worst, vmax, 100.0 * vmax / vref, vref);
     assert!(worst <= 0.02, "pressure off hydrostatic by {worst}");
