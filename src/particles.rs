@@ -70,6 +70,11 @@ impl ParticleSet {
     pub fn case_np(&self) -> u64 {
         self.blocks.iter().map(|b| b.count).sum()
     }
+    /// Index of the block holding GenCase id `id`.
+    pub fn block_of(&self, id: u32) -> Option<usize> {
+        let id = u64::from(id);
+        self.blocks.iter().position(|b| id >= b.begin && id < b.begin + b.count)
+    }
     /// Number of boundary particles (everything that is not fluid).
     pub fn nbound(&self) -> u64 {
         self.blocks.iter().filter(|b| b.kind.is_bound()).map(|b| b.count).sum()

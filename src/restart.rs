@@ -58,7 +58,7 @@ impl PartBegin {
         check_blocks(&head, case).with_context(|| format!("{} does not belong to this case", head_file.display()))?;
         let file = dir.join(format!("Part_{:04}.bi4", self.part));
         let part = PartData::read(&file).context("reading the PART to restart from")?;
-        let particles = particles_of(&part, case).with_context(|| format!("{}", file.display()))?;
+        let particles = crate::scene::particles_with_blocks(case.blocks.clone(), &part).with_context(|| format!("{}", file.display()))?;
         let symplectic_dt_pre = part.extra_values.iter().find(|(n, _)| n == "SymplecticDtPre").and_then(|(_, v)| match v {
             Value::Double(d) if *d > 0.0 => Some(*d),
             _ => None,
@@ -88,29 +88,6 @@ fn check_blocks(head: &PartHead, case: &ParticleSet) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// The Part's particles with the case's block table.
-fn particles_of(part: &PartData, case: &ParticleSet) -> Result<ParticleSet> {
-    let mut ps = ParticleSet { blocks: case.blocks.clone(), ..Default::default() };
-    let n = part.idp.len();
-    if part.pos.len() != n || part.vel.len() != n || part.rhop.len() != n {
-        bail!("Idp, Pos, Vel and Rhop have different lengths");
-    }
-    for i in 0..n {
-        let id = part.idp[i];
-        let b = case
-            .blocks
-            .iter()
-            .position(|b| u64::from(id) >= b.begin && u64::from(id) < b.begin + b.count)
-            .ok_or_else(|| anyhow!("particle id {id} is in no mk block of the case"))?;
-        ps.pos.push(part.pos[i]);
-        ps.vel.push(part.vel[i]);
-        ps.rhop.push(part.rhop[i]);
-        ps.idp.push(id);
-        ps.block.push(b as u16);
-    }
-    Ok(ps)
 }
 
 #[cfg(test)]

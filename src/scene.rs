@@ -637,19 +637,22 @@ pub fn load_input(path: &Path) -> Result<Input> {
 /// give the block).
 pub fn particles_from_partdata(case: &Case, pd: &PartData) -> Result<ParticleSet> {
     let def = case.particles.as_ref().ok_or_else(|| anyhow!("{}: no <execution><particles>", case.file.display()))?;
-    let blocks: Vec<MkBlock> = def.blocks.clone();
+    particles_with_blocks(def.blocks.clone(), pd).with_context(|| format!("the <particles> blocks of {}", case.file.display()))
+}
+
+/// The particles of a Part or case `.bi4` with the mk blocks their ids belong to, in id order
+/// like gencase's output (a Part of a run holds the particles not excluded before it).
+pub fn particles_with_blocks(blocks: Vec<MkBlock>, pd: &PartData) -> Result<ParticleSet> {
     let n = pd.npok();
+    if pd.pos.len() != n || pd.vel.len() != n || pd.rhop.len() != n {
+        bail!("Idp, Pos, Vel and Rhop have different lengths");
+    }
     let mut ps = ParticleSet { blocks, ..Default::default() };
-    // Sort by id so the set is in id order like gencase's output.
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by_key(|&i| pd.idp[i]);
     for &i in &order {
-        let id = pd.idp[i] as u64;
-        let b = ps
-            .blocks
-            .iter()
-            .position(|b| id >= b.begin && id < b.begin + b.count)
-            .ok_or_else(|| anyhow!("particle id {id} is in no <particles> block of {}", case.file.display()))?;
+        let id = pd.idp[i];
+        let b = ps.block_of(id).ok_or_else(|| anyhow!("particle id {id} is in no mk block"))?;
         ps.pos.push(pd.pos[i]);
         ps.vel.push(pd.vel[i]);
         ps.rhop.push(pd.rhop[i]);

@@ -140,16 +140,7 @@ impl RunOutput {
 
     fn types(snap: &Snapshot, ps: &ParticleSet) -> Vec<u8> {
         // Ids are GenCase ids: the block table gives the kind.
-        snap.idp
-            .iter()
-            .map(|&id| {
-                ps.blocks
-                    .iter()
-                    .find(|b| (id as u64) >= b.begin && (id as u64) < b.begin + b.count)
-                    .map(|b| b.kind.type_code())
-                    .unwrap_or(3)
-            })
-            .collect()
+        snap.idp.iter().map(|&id| ps.block_of(id).map_or(3, |b| ps.blocks[b].kind.type_code())).collect()
     }
 
     fn save_vtk(&self, cpart: u32, snap: &Snapshot, scene: &Scene, ps: &ParticleSet) -> Result<()> {
