@@ -6,6 +6,7 @@ pub mod cli;
 pub mod gauges;
 pub mod gencase;
 pub mod io;
+pub mod motion;
 pub mod output;
 pub mod particles;
 pub mod plot;
