@@ -210,6 +210,45 @@ pub struct Scene {
     pub gauges: Vec<crate::gauges::GaugeConfig>,
     /// Non-Newtonian phases (None: the Newtonian solver, which pays nothing for them).
     pub multiphase: Option<MultiPhase>,
+    /// Imposed boundary motion (None: no moving particles, the boundary is sorted once).
+    pub motion: Option<SceneMotion>,
+}
+
+/// The case's `<motion>` and which object moves each moving block.
+#[derive(Debug, Clone)]
+pub struct SceneMotion {
+    pub motion: crate::case::motion::Motion,
+    /// Folder the motion's data files are relative to (the case's).
+    pub dir: std::path::PathBuf,
+    /// Per moving block: its first id, particle count and the objreal `ref` that moves it.
+    pub blocks: Vec<(u32, u32, u32)>,
+}
+
+/// Pairs every moving block with its motion object (DualSPHysics: "The number of mobile
+/// objects do not match the predefined motions"): objreal refs are mkbounds in `<casedef>`
+/// and GenCase's refmotion indices in `<execution>`.
+fn scene_motion(case: &Case, ps: &ParticleSet) -> Result<Option<SceneMotion>> {
+    let moving: Vec<&crate::particles::MkBlock> = ps.blocks.iter().filter(|b| b.kind == BlockKind::Moving).collect();
+    if moving.is_empty() {
+        return Ok(None);
+    }
+    let m = &case.motion;
+    let refs: Vec<u32> = m.moving_mkbounds().into_iter().map(u32::from).collect();
+    let mut blocks = Vec::new();
+    for b in &moving {
+        let key = if m.by_refmotion { b.refmotion } else { Some(u32::from(b.mktype)) };
+        let key = key.filter(|k| refs.contains(k)).ok_or_else(|| {
+            anyhow!("{}: moving particles mkbound={} have no <objreal> in <motion> (refs there: {:?})", case.file.display(), b.mktype, refs)
+        })?;
+        blocks.push((b.begin as u32, b.count as u32, key));
+    }
+    for r in &refs {
+        if !blocks.iter().any(|b| b.2 == *r) {
+            let what = if m.by_refmotion { "refmotion" } else { "mkbound" };
+            bail!("{}: <objreal ref=\"{r}\"> moves no particles (no moving block has {what} {r})", case.file.display());
+        }
+    }
+    Ok(Some(SceneMotion { motion: m.clone(), dir: case.dir.clone(), blocks }))
 }
 
 /// DualSPHysics' `BORDER_MAP`: the default domain is the particle box plus 0.05·h.
@@ -224,9 +263,10 @@ impl Scene {
         if let Some(u) = case.blockers(Stage::Solver).next() {
             return Err(anyhow!("{}", u.to_error()));
         }
-        if particles.count(BlockKind::Moving) > 0 || particles.count(BlockKind::Floating) > 0 {
-            bail!("{}: moving or floating particles are not implemented by the rsph solver yet", case.file.display());
+        if particles.count(BlockKind::Floating) > 0 {
+            bail!("{}: floating particles are not implemented by the rsph solver yet", case.file.display());
         }
+        let motion = scene_motion(case, particles)?;
         if particles.count(BlockKind::Fluid) == 0 {
             bail!("{}: the case has no fluid particles", case.file.display());
         }
@@ -386,6 +426,7 @@ impl Scene {
                 particles,
             )?,
             multiphase,
+            motion,
         })
     }
 
@@ -593,6 +634,10 @@ impl fmt::Display for Scene {
                     writeln!(f, "Periodic{a}inc=({},{},{})", v[0], v[1], v[2])?;
                 }
             }
+        }
+        if let Some(m) = &self.motion {
+            let n: u32 = m.blocks.iter().map(|b| b.1).sum();
+            writeln!(f, "Motion: {} moving objects, {n} moving particles (imposed <motion>)", m.blocks.len())?;
         }
         for n in &self.notes {
             writeln!(f, "Note: {n}")?;

@@ -200,9 +200,12 @@ impl Case {
                     "particles" => particles = Some(read_particles(&cx, c)?),
                     "constants" => constants = Some(Constants::read_execution(&cx, c)?),
                     "motion" => {
+                        // GenCase writes the casedef motion here again with each objreal
+                        // `ref` renumbered to its blocks' `refmotion`; the casedef one
+                        // (refs are mkbounds) wins when both are present.
                         let m = motion::Motion::read(&mut cx, c)?;
                         if motion.objects.is_empty() {
-                            motion = m;
+                            motion = motion::Motion { by_refmotion: true, ..m };
                         }
                     }
                     "floatings" => {
@@ -215,12 +218,6 @@ impl Case {
                     "uservars" | "vtkout" => {}
                     other => cx.unsupported(c, format!("<execution><{other}>"), Stage::Solver),
                 }
-            }
-        }
-        if !motion.objects.is_empty() {
-            let at = exec.and_then(|e| e.child("motion")).or(casedef.and_then(|c| c.child("motion")));
-            if let Some(el) = at {
-                cx.unsupported(el, "moving boundaries (<motion>)", Stage::Solver);
             }
         }
         Ok(Case {

@@ -98,6 +98,29 @@ pub fn constants_element(c: &Constants) -> Element {
     el("constants", &[], kids)
 }
 
+/// `<casedef><motion>` as the solver reads it from `<execution>`: GenCase renumbers each
+/// objreal `ref` from the mkbound to the moving block's `refmotion`.
+fn execution_motion(root: &Element, ps: &ParticleSet) -> Option<Element> {
+    fn renumber(el: &mut Element, ps: &ParticleSet) {
+        for c in &mut el.children {
+            if c.name == "objreal" {
+                if let Some(a) = c.attrs.iter_mut().find(|a| a.name == "ref") {
+                    let mk = a.value.trim().parse::<f64>().ok();
+                    let block = ps.blocks.iter().find(|b| b.kind == BlockKind::Moving && mk == Some(f64::from(b.mktype)));
+                    if let Some(r) = block.and_then(|b| b.refmotion) {
+                        a.value = r.to_string();
+                    }
+                }
+            }
+            renumber(c, ps);
+        }
+    }
+    let casedef = root.children.iter().find(|c| c.name == "casedef")?;
+    let mut m = casedef.children.iter().find(|c| c.name == "motion")?.clone();
+    renumber(&mut m, ps);
+    Some(m)
+}
+
 /// The output xml: the input tree with `<execution><particles>` and `<constants>` replaced.
 pub fn case_xml(case: &Case, g: &Generated) -> String {
     let mut root = case.doc.root.clone();
@@ -110,9 +133,12 @@ pub fn case_xml(case: &Case, g: &Generated) -> String {
         }
     };
     let exec = &mut root.children[exec_pos];
-    exec.children.retain(|c| c.name != "particles" && c.name != "constants");
+    exec.children.retain(|c| c.name != "particles" && c.name != "constants" && c.name != "motion");
     exec.children.push(particles_element(&g.particles, case));
     exec.children.push(constants_element(&g.constants));
+    if let Some(m) = execution_motion(&case.doc.root, &g.particles) {
+        exec.children.push(m);
+    }
     let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n");
     write_element(&mut s, &root, 0);
     s

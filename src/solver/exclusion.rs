@@ -22,6 +22,13 @@ pub struct Limits {
 }
 
 impl Limits {
+    /// Outside the domain on a non-periodic axis; half-open like DualSPHysics: a particle
+    /// exactly on the maximum is out.
+    #[inline]
+    pub fn outside(&self, p: [f64; 3]) -> bool {
+        (0..3).any(|k| !((k == 1 && !self.d3) || self.periodic[k]) && !(p[k] >= self.min[k] && p[k] < self.max[k]))
+    }
+
     /// 0 = keep, [`NOT_FINITE`] = blown up, else the motive.
     #[inline]
     pub fn motive(&self, p: [f64; 3], dx: [f64; 3], rho: f32) -> u8 {
@@ -31,14 +38,8 @@ impl Limits {
         if dx[0].abs() > self.mov || dx[1].abs() > self.mov || dx[2].abs() > self.mov {
             return MOTIVE_MOVEMENT;
         }
-        for k in 0..3 {
-            if (k == 1 && !self.d3) || self.periodic[k] {
-                continue;
-            }
-            // Half-open like DualSPHysics: a particle exactly on the maximum is out.
-            if !(p[k] >= self.min[k] && p[k] < self.max[k]) {
-                return MOTIVE_POSITION;
-            }
+        if self.outside(p) {
+            return MOTIVE_POSITION;
         }
         if !(rho >= self.rho_min && rho <= self.rho_max) {
             return MOTIVE_DENSITY;

@@ -2,9 +2,9 @@
 //! interaction → dt → integrate → exclusions. One physics term per file; this file holds the
 //! particle groups and the step sequence.
 //!
-//! Layout: fluid and boundary particles live in two groups, each sorted by cell. Boundary
-//! particles are fixed, so their group is sorted once; the fluid group is re-sorted every
-//! step (a stable O(N) counting sort), which also drops excluded particles. Positions are f64
+//! Layout: fluid and boundary particles live in two groups, each sorted by cell. Without
+//! moving boundaries the boundary group is sorted once; with them it is re-sorted after each
+//! motion. The fluid group is re-sorted every step (a stable O(N) counting sort), which also drops excluded particles. Positions are f64
 //! (the state); the interaction reads an f32 copy relative to the grid origin, so the f32
 //! rounding error of a pair distance is below 2⁻²⁴ of the domain size and never accumulates.
 
@@ -15,6 +15,7 @@ pub mod eos;
 pub mod exclusion;
 pub mod forces;
 pub mod kernel;
+pub mod moving;
 pub mod multiphase;
 pub mod periodic;
 pub mod rheology;
@@ -389,6 +390,11 @@ pub struct Solver {
     interact: InteractFn,
     /// Multiphase scenes only.
     nn: Option<Nn>,
+    /// Scenes with moving boundaries only; `bound_moved` asks the next divide to re-sort them.
+    moving: Option<moving::Moving>,
+    bound_moved: bool,
+    /// Largest boundary speed when DtAllParticles is set (0 otherwise).
+    bound_vel_max: f64,
     tc: TermConsts,
     pc: PairConsts,
     tait: Tait,
@@ -423,6 +429,9 @@ impl Solver {
     pub fn resume(scene: Scene, ps: &ParticleSet, time: f64, symplectic_dt_pre: Option<f64>) -> Result<Solver> {
         let mut s = Self::build(scene, ps, false)?;
         s.time = time;
+        if let Some(m) = &mut s.moving {
+            m.skip_to(time);
+        }
         if let Some(dt) = symplectic_dt_pre {
             s.dt_pre = dt;
         }
@@ -521,9 +530,13 @@ impl Solver {
                 }
             }
         }
+        let moving = scene.motion.as_ref().map(|m| moving::Moving::new(m, d3)).transpose()?;
         let mut s = Solver {
             interact: pick(&scene),
             nn,
+            moving,
+            bound_moved: false,
+            bound_vel_max: 0.0,
             tait: Tait::new(scene.b, scene.rho0, scene.gamma),
             dt_pre: scene.dt_ini,
             scene,
@@ -600,7 +613,15 @@ impl Solver {
         let t1 = Instant::now();
         let taits = self.nn.as_ref().map_or(&[][..], |n| &n.taits[..]);
         self.vel_max = build_hot(&self.search, &self.tait, taits, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, true);
-        build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
+        if self.bound_moved {
+            sort_group(&self.search, &mut self.bound, &mut self.scratch, &mut Vec::new());
+            self.bound_vel_max = build_hot(&self.search, &self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic, self.scene.dt_all_particles);
+            self.bound_moved = false;
+        } else {
+            build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
+        }
+        // DtAllParticles: the moving walls' speed enters dt2 too (fixed ones are at rest).
+        self.vel_max = self.vel_max.max(self.bound_vel_max);
         if self.periodicity.is_active() {
             self.periodicity.build(&self.search, &self.fluid.pos, &self.fluid.hot, &mut self.ghosts.fluid);
             self.periodicity.build(&self.search, &self.bound.pos, &self.bound.hot, &mut self.ghosts.bound);
@@ -646,6 +667,15 @@ impl Solver {
         true
     }
 
+    /// Moves the moving boundaries over the step [time, time+dt] that was just integrated.
+    fn run_motion(&mut self, dt: f64) -> Result<()> {
+        if let Some(m) = &mut self.moving {
+            m.apply(self.time, dt, &mut self.bound, &self.limits)?;
+            self.bound_moved = true;
+        }
+        Ok(())
+    }
+
     /// One time step. Returns its dt.
     pub fn step(&mut self) -> Result<f64> {
         let np = self.np() as u64;
@@ -669,6 +699,7 @@ impl Solver {
                 verlet::fluid(&mut self.fluid, dt, euler, g, shifted.then_some(&sh[..]), &self.limits, d3);
                 self.fluid.shift = sh;
                 verlet::bound(&mut self.bound, dt, euler, rho0);
+                self.run_motion(dt)?;
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
                 (dt, c)
@@ -690,6 +721,7 @@ impl Solver {
                 symplectic::corrector_fluid(&mut self.fluid, dt, g, shifted.then_some(&sh[..]), &self.limits, d3);
                 self.fluid.shift = sh;
                 symplectic::corrector_bound(&mut self.bound, dt, rho0);
+                self.run_motion(dt)?;
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
                 self.dt_pre = dt_p.min(dt_c);
