@@ -401,6 +401,28 @@ mod tests {
     }
 
     #[test]
+    fn deprecated_domain_keys_are_read_as_dualsphysics_does() {
+        use params::DomainBound;
+        // 07_UserWavemaker2D: IncZ = 0.5 (DualSPHysics v5.4: MapRealPos z max 2.28849 for its
+        // particles, what `default + 50%` gives).
+        let old = "<simulationdomain comment=\"Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)\">\n                <posmin x=\"default\" y=\"default\" z=\"default\" comment=\"e.g.: x=0.5, y=default-1, z=default-10%\" />\n                <posmax x=\"default\" y=\"default\" z=\"default + 50%\" />\n            </simulationdomain>";
+        assert!(REAL.contains(old));
+        let s = REAL.replace(old, "<parameter key=\"IncZ\" value=\"0.5\" /><parameter key=\"DomainFixedXmin\" value=\"-0.25\" />");
+        let c = load_str(&s).unwrap();
+        let d = c.params.domain.expect("domain from the old keys");
+        assert_eq!(d.posmax[2], DomainBound::DefaultPlusPercent(50.0));
+        assert_eq!(d.posmin[0], DomainBound::Fixed(-0.25));
+        assert_eq!((d.posmin[2], d.posmax[0]), (DomainBound::Default, DomainBound::Default));
+        // With a non-default <simulationdomain> too, DualSPHysics refuses the case.
+        let both = REAL.replace("<parameter key=\"TimeMax\"", "<parameter key=\"IncZ\" value=\"0.5\" /><parameter key=\"TimeMax\"");
+        let e = load_str(&both).unwrap_err().to_string();
+        assert!(e.contains("simulationdomain") && e.contains("deprecated"), "{e}");
+        // IncZ = 0 means unset.
+        let zero = REAL.replace(old, "<parameter key=\"IncZ\" value=\"0\" />");
+        assert!(load_str(&zero).unwrap().params.domain.is_none());
+    }
+
+    #[test]
     fn unknown_commands_are_refused_with_their_path() {
         let s = REAL.replace("<setmkbound mk=\"0\" />", "<setmkbound mk=\"0\" /><drawwave depth=\"1\"/>");
         let c = load_str(&s).unwrap();

@@ -33,6 +33,8 @@ pub struct SimulationDomain {
     pub posmax: [DomainBound; 3],
 }
 
+type DomainEdit = Box<dyn FnOnce(&mut SimulationDomain)>;
+
 /// The parameters, typed. Names follow the XML keys.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameters {
@@ -145,25 +147,44 @@ impl Parameters {
 
     pub fn read(cx: &mut Ctx, el: &Element) -> Result<Parameters, CaseError> {
         let mut p = Parameters::default();
+        let mut legacy: Option<(SimulationDomain, &Element)> = None;
+        let mut sim: Option<&Element> = None;
         for c in el.elements() {
             match c.name.to_ascii_lowercase().as_str() {
-                "parameter" => p.read_one(cx, c)?,
-                "simulationdomain" => p.domain = Some(read_domain(cx, c)?),
+                "parameter" => {
+                    if let Some(d) = p.read_one(cx, c)? {
+                        let dom = &mut legacy.get_or_insert((SimulationDomain { posmin: [DomainBound::Default; 3], posmax: [DomainBound::Default; 3] }, c)).0;
+                        d(dom);
+                    }
+                }
+                "simulationdomain" => {
+                    p.domain = Some(read_domain(cx, c)?);
+                    sim = Some(c);
+                }
                 _ => cx.warn(c, format!("unknown element <{}> in <parameters> ignored", c.name)),
             }
+        }
+        if let Some((dom, at)) = legacy {
+            // JSph::LoadConfigParameters: the old keys and <simulationdomain> exclude each other.
+            if let Some(s) = sim.filter(|_| p.domain.is_some_and(|d| d != SimulationDomain { posmin: [DomainBound::Default; 3], posmax: [DomainBound::Default; 3] })) {
+                return Err(cx.err(s, format!("<simulationdomain> together with the deprecated domain parameter at line {} is not allowed (DualSPHysics refuses it too)", at.pos.line)));
+            }
+            cx.warn(at, "IncZ and DomainFixed* are deprecated; rsph reads them as DualSPHysics v5.4 does (use <simulationdomain>)");
+            p.domain = Some(dom);
         }
         p.at = Some(cx.loc(el));
         Ok(p)
     }
 
-    fn read_one(&mut self, cx: &mut Ctx, c: &Element) -> Result<(), CaseError> {
+    /// A deprecated domain key comes back as its edit of the domain, applied once every key is read.
+    fn read_one(&mut self, cx: &mut Ctx, c: &Element) -> Result<Option<DomainEdit>, CaseError> {
         if !cx.active(c)? {
-            return Ok(());
+            return Ok(None);
         }
         let key = c.attr("key").ok_or_else(|| cx.err(c, "<parameter> without key"))?.trim().to_string();
         // `key="#DtIni"` is how case files switch a parameter off.
         if key.starts_with('#') {
-            return Ok(());
+            return Ok(None);
         }
         let raw = c.attr("value").unwrap_or("").trim().to_string();
         let num = |cx: &Ctx| cx.parse_num(c, "value", &raw);
@@ -260,15 +281,32 @@ impl Parameters {
                     }
                 }
             }
-            "incz" | "domainfixed" | "domainfixedxmin" | "domainfixedxmax" | "domainfixedymin" | "domainfixedymax"
-            | "domainfixedzmin" | "domainfixedzmax" | "domainparticles" | "domainparticlesmin" | "domainparticlesmax"
-            | "domainparticlesprcmin" | "domainparticlesprcmax" => {
+            // DualSPHysics v5.4 still reads these (JSph::LoadConfigParameters): IncZ grows the
+            // domain above the particles by that fraction of their height (read as a float;
+            // 0 means unset), DomainFixedXmin.. fix one limit.
+            "incz" => {
+                let v = num(cx)? as f32;
+                if v != 0.0 {
+                    let pct = f64::from(v) * 100.0;
+                    return Ok(Some(Box::new(move |d: &mut SimulationDomain| d.posmax[2] = DomainBound::DefaultPlusPercent(pct))));
+                }
+            }
+            "domainfixedxmin" | "domainfixedxmax" | "domainfixedymin" | "domainfixedymax" | "domainfixedzmin" | "domainfixedzmax" => {
+                let v = num(cx)?;
+                let k = (key.as_bytes()[11].to_ascii_lowercase() - b'x') as usize;
+                let max = key.to_ascii_lowercase().ends_with("max");
+                return Ok(Some(Box::new(move |d: &mut SimulationDomain| {
+                    let side = if max { &mut d.posmax } else { &mut d.posmin };
+                    side[k] = DomainBound::Fixed(v);
+                })));
+            }
+            "domainfixed" | "domainparticles" | "domainparticlesmin" | "domainparticlesmax" | "domainparticlesprcmin" | "domainparticlesprcmax" => {
                 cx.unsupported(c, format!("deprecated domain parameter {key} (use <simulationdomain>)"), Stage::Solver);
             }
             k if PASSIVE_KEYS.contains(&k) => {}
             _ => cx.warn(c, format!("unknown parameter key {key} ignored")),
         }
-        Ok(())
+        Ok(None)
     }
 }
 
