@@ -4,9 +4,10 @@
 //!
 //! Layout: fluid and boundary particles live in two groups, each sorted by cell. Without
 //! moving boundaries the boundary group is sorted once; with them it is re-sorted after each
-//! motion. The fluid group is re-sorted every step (a stable O(N) counting sort), which also drops excluded particles. Positions are f64
-//! (the state); the interaction reads an f32 copy relative to the grid origin, so the f32
-//! rounding error of a pair distance is below 2⁻²⁴ of the domain size and never accumulates.
+//! motion. The fluid group is re-sorted every step (a stable O(N) counting sort), which also
+//! drops excluded particles. Positions are f64 (the state); the interaction reads an f32 copy
+//! relative to the grid origin, so the f32 rounding error of a pair distance is below 2⁻²⁴ of
+//! the domain size and never accumulates.
 
 pub mod cells;
 pub mod dbc;
@@ -610,11 +611,13 @@ impl Solver {
         let mut out = std::mem::take(&mut self.out_pending);
         sort_group(&self.search, &mut self.fluid, &mut self.scratch, &mut out);
         self.out_pending = out;
+        if self.bound_moved {
+            sort_group(&self.search, &mut self.bound, &mut self.scratch, &mut Vec::new());
+        }
         let t1 = Instant::now();
         let taits = self.nn.as_ref().map_or(&[][..], |n| &n.taits[..]);
         self.vel_max = build_hot(&self.search, &self.tait, taits, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, true);
         if self.bound_moved {
-            sort_group(&self.search, &mut self.bound, &mut self.scratch, &mut Vec::new());
             self.bound_vel_max = build_hot(&self.search, &self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic, self.scene.dt_all_particles);
             self.bound_moved = false;
         } else {
