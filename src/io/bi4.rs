@@ -48,12 +48,9 @@ mod tp {
 /// Everything that can go wrong reading or writing a JBinaryData file. `file` is the path (or `<memory>`).
 #[derive(Debug, Error)]
 pub enum Bi4Error {
-    #[error("{file}: {source}")]
-    Io {
-        file: String,
-        #[source]
-        source: std::io::Error,
-    },
+    // The io error is in the message and not a #[source]: `{:#}` would print it twice.
+    #[error("{file}: {err}")]
+    Io { file: String, err: std::io::Error },
     #[error("{file}: not a JBinaryData file: it starts with {found:?} instead of \"#FileJBD \"")]
     BadMagic { file: String, found: String },
     #[error("{file}: file code is {found:?}, expected {expected:?}")]
@@ -465,10 +462,7 @@ impl Bi4File {
 pub fn read_file(path: impl AsRef<Path>, expected_code: Option<&str>) -> Result<Bi4File> {
     let path = path.as_ref();
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| Bi4Error::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let bytes = std::fs::read(path).map_err(|err| Bi4Error::Io { file: file.clone(), err })?;
     parse(&bytes, &file, expected_code)
 }
 
@@ -488,7 +482,7 @@ pub fn write_file(path: impl AsRef<Path>, code: &str, items: &[Item]) -> Result<
     let file = path.display().to_string();
     let bytes = encode(code, items, &file)?;
     super::write_atomic(path, |w| w.write_all(&bytes))
-        .map_err(|source| Bi4Error::Io { file, source })
+        .map_err(|err| Bi4Error::Io { file, err })
 }
 
 // ------------------------------------------------------------------------------------------------------------

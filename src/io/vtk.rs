@@ -21,11 +21,11 @@ use thiserror::Error;
 
 #[derive(Debug, Error)]
 pub enum VtkError {
-    #[error("{file}: {source}")]
+    // Io errors are in the message and not a #[source]: `{:#}` would print them twice.
+    #[error("{file}: {err}")]
     Io {
         file: String,
-        #[source]
-        source: std::io::Error,
+        err: std::io::Error,
     },
     #[error("{file}: array {name:?} has {len} tuples but there are {n} points")]
     Length {
@@ -216,7 +216,7 @@ pub fn write_points(
     let file = path.display().to_string();
     check(&file, points, arrays)?;
     super::write_atomic(path, |w| write_legacy(w, points, arrays))
-        .map_err(|source| VtkError::Io { file, source })
+        .map_err(|err| VtkError::Io { file, err })
 }
 
 fn write_legacy(
@@ -317,7 +317,7 @@ pub fn write_surface(
         }
         Ok(())
     })
-    .map_err(|source| VtkError::Io { file, source })
+    .map_err(|err| VtkError::Io { file, err })
 }
 
 /// Writes an XML PolyData `.vtp` file (ASCII DataArrays, one vertex cell per point). Readable by ParaView and
@@ -332,7 +332,7 @@ pub fn write_vtp(
     check(&file, points, arrays)?;
     let xml = vtp_text(points, arrays);
     super::write_atomic(path, |w| w.write_all(xml.as_bytes()))
-        .map_err(|source| VtkError::Io { file, source })
+        .map_err(|err| VtkError::Io { file, err })
 }
 
 fn vtp_text(points: &[[f32; 3]], arrays: &[VtkArray]) -> String {

@@ -51,17 +51,16 @@ const CHUNK_STEPS: usize = 256;
 
 #[derive(Debug, Error)]
 pub enum VtkHdfError {
-    #[error("{file}: {source}")]
+    // The cause is in the message and not a #[source]: `{:#}` would print it twice.
+    #[error("{file}: {err}")]
     Hdf5 {
         file: String,
-        #[source]
-        source: hdf5::Error,
+        err: hdf5::Error,
     },
-    #[error("{file}: {source}")]
+    #[error("{file}: {err}")]
     Io {
         file: String,
-        #[source]
-        source: std::io::Error,
+        err: std::io::Error,
     },
     #[error("{file}: {msg}")]
     Layout { file: String, msg: String },
@@ -189,9 +188,9 @@ impl VtkHdfWriter {
         drop(h);
         let file = self.file.take().expect("open until finish");
         file.close().map_err(|e| err(&self.path, e))?;
-        std::fs::rename(&self.tmp, &self.path).map_err(|source| VtkHdfError::Io {
+        std::fs::rename(&self.tmp, &self.path).map_err(|err| VtkHdfError::Io {
             file: self.path.display().to_string(),
-            source,
+            err,
         })?;
         Ok(self.path.clone())
     }
@@ -255,10 +254,10 @@ impl Drop for VtkHdfWriter {
     }
 }
 
-fn err(path: &Path, source: hdf5::Error) -> VtkHdfError {
+fn err(path: &Path, err: hdf5::Error) -> VtkHdfError {
     VtkHdfError::Hdf5 {
         file: path.display().to_string(),
-        source,
+        err,
     }
 }
 
