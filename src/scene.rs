@@ -662,13 +662,16 @@ pub struct Input {
 /// `CASE.bi4`.
 pub fn load_input(path: &Path) -> Result<Input> {
     let case = Case::load(path).map_err(|e| anyhow!("{e}"))?;
-    if case.particles.is_some() {
+    // A `_Def.xml` that also carries GenCase's <execution><particles> (a GenCase output saved
+    // under the input's name, as some published cases are) is generated again when its .bi4
+    // is not there, as GenCase would.
+    let bi4 = case.file.with_extension("bi4");
+    if case.particles.is_some() && (bi4.exists() || case.geometry.is_none()) {
         let constants = case
             .constants
             .clone()
             .ok_or_else(|| anyhow!("{}: GenCase output without <execution><constants>", case.file.display()))?;
-        let bi4 = case.file.with_extension("bi4");
-        let pd = PartData::read(&bi4).with_context(|| format!("reading the initial particles {}", bi4.display()))?;
+        let pd = PartData::read(&bi4).context("reading the initial particles (the GenCase .bi4 beside the case .xml)")?;
         let particles = particles_from_partdata(&case, &pd)?;
         Ok(Input { case, constants, particles, gencase_log: Vec::new() })
     } else {
@@ -705,4 +708,29 @@ pub fn particles_with_blocks(blocks: Vec<MkBlock>, pd: &PartData) -> Result<Part
         ps.block.push(b as u16);
     }
     Ok(ps)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_def_file_with_particles_but_no_bi4_is_generated() {
+        // xml-cases/CaseMotion2D's GenCase output, saved as a _Def.xml without its .bi4.
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("compat-tests/data/motion2d/CaseMotion2D.xml");
+        let dir = std::env::temp_dir().join(format!("rsph-def-with-particles-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let def = dir.join("Saved_Def.xml");
+        std::fs::copy(&src, &def).unwrap();
+        let input = load_input(&def).expect("generated from its <casedef>");
+        assert!(input.case.particles.is_some(), "the file does carry <execution><particles>");
+        assert_eq!((input.particles.len(), input.particles.nbound()), (2001, 406));
+        assert!(!input.gencase_log.is_empty(), "it went through gencase");
+        // With the .bi4 beside it, the file is a GenCase output and is read, not generated.
+        std::fs::copy(src.with_extension("bi4"), def.with_extension("bi4")).unwrap();
+        let read = load_input(&def).unwrap();
+        assert!(read.gencase_log.is_empty());
+        assert_eq!(read.particles.pos, input.particles.pos);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

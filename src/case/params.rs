@@ -300,6 +300,13 @@ impl Parameters {
                     side[k] = DomainBound::Fixed(v);
                 })));
             }
+            // DualSPHysics 4.0 LiquidGas: 1 single-phase, 2 liquid–gas with per-material
+            // <properties>, which rsph does not model.
+            "flowtype" => {
+                if int(cx)? == 2 {
+                    cx.unsupported(c, "liquid-gas multiphase flow (FlowType=2, DualSPHysics 4.0 LiquidGas)", Stage::Solver);
+                }
+            }
             "domainfixed" | "domainparticles" | "domainparticlesmin" | "domainparticlesmax" | "domainparticlesprcmin" | "domainparticlesprcmax" => {
                 cx.unsupported(c, format!("deprecated domain parameter {key} (use <simulationdomain>)"), Stage::Solver);
             }
