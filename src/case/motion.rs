@@ -8,6 +8,8 @@
 //! than degrees/radians, a rotation axis with axisp1 = axisp2, a negative wait, a movement id
 //! of 0 or used twice in one object, a `next` or `<begin mov>` naming a movement the object
 //! does not have, and a file motion without a time or position field are errors.
+//! mvrotadvfile and mvpathfile need `<center>`, an angle field, field columns inside
+//! `fields`, and `<axes value>` of three letters X/Y/Z.
 
 use glam::DVec3;
 
@@ -42,7 +44,25 @@ pub enum MovKind {
     RectFile { file: String, fields: i32, fieldtime: i32, fieldx: i32, fieldy: i32, fieldz: i32 },
     /// `time angle` rows from a text file, the angle in `anglesunits`, about p1→p2.
     RotFile { file: String, p1: DVec3, p2: DVec3 },
-    /// Any other motion type, kept by name (`mvrotadvfile`, `mvpathfile`...).
+    /// `mvrotadvfile`: three angles (`anglesunits`) per row from a text file, turning the
+    /// object about `center` (fixed in space). Columns are 0-based, an angle column of -1 is
+    /// absent (that angle stays 0). `axes` are the three rotation axes (`XYZ`, `ZYZ`...);
+    /// `intrinsic` is DualSPHysics' flag as written (see [`crate::motion`] for what it does).
+    RotAdvFile { file: String, fields: i32, fieldtime: i32, fieldang: [i32; 3], center: DVec3, intrinsic: bool, axes: [char; 3] },
+    /// `mvpathfile`: a position and three angles per row; the object translates with the
+    /// position and turns about `center`, which moves with the path when `movecenter`.
+    PathFile {
+        file: String,
+        fields: i32,
+        fieldtime: i32,
+        fieldpos: [i32; 3],
+        fieldang: [i32; 3],
+        center: DVec3,
+        movecenter: bool,
+        intrinsic: bool,
+        axes: [char; 3],
+    },
+    /// Any other motion type, kept by name.
     Other(String),
 }
 
@@ -296,6 +316,63 @@ fn read_mov(cx: &mut Ctx, c: &Element) -> Result<Mov, CaseError> {
             let file = cx.text_attr(f, "name")?.ok_or_else(|| cx.err(f, "<file> needs attribute name"))?;
             let (p1, p2) = axis(cx)?;
             MovKind::RotFile { file, p1, p2 }
+        }
+        "mvrotadvfile" | "mvpathfile" => {
+            let path = n == "mvpathfile";
+            let f = file_el()?;
+            let file = cx.text_attr(f, "name")?.ok_or_else(|| cx.err(f, "<file> needs attribute name"))?;
+            // JMotion::ReadXml's defaults: time in column 0, then x, y, z (mvpathfile) and
+            // the three angles.
+            let int = |name: &str, default: f64| -> Result<i32, CaseError> { Ok(whole(cx, f, name, cx.num_or(f, name, default)?, -1.0, 1e6)? as i32) };
+            let (fields, fieldtime) = (int("fields", if path { 7.0 } else { 4.0 })?, int("fieldtime", 0.0)?);
+            let fieldpos = if path { [int("fieldx", 1.0)?, int("fieldy", 2.0)?, int("fieldz", 3.0)?] } else { [-1; 3] };
+            let a0 = if path { 4.0 } else { 1.0 };
+            let fieldang = [int("fieldang1", a0)?, int("fieldang2", a0 + 1.0)?, int("fieldang3", a0 + 2.0)?];
+            // JMotion::MovAddRotationAdvFile / MovAddPathFile's checks (mvpathfile needs no
+            // position field).
+            if fields <= 0 {
+                return Err(cx.err(f, format!("fields={fields}: the number of fields must be positive")));
+            }
+            if fieldtime < 0 || fieldtime >= fields {
+                return Err(cx.err(f, format!("fieldtime={fieldtime} is not a column of the {fields} fields")));
+            }
+            if fieldang.iter().all(|&v| v < 0) {
+                return Err(cx.err(f, "an angle field (fieldang1, fieldang2 or fieldang3) is needed"));
+            }
+            let names = ["fieldx", "fieldy", "fieldz", "fieldang1", "fieldang2", "fieldang3"];
+            for (name, v) in names.iter().zip(fieldpos.iter().chain(&fieldang)) {
+                if *v >= fields {
+                    return Err(cx.err(f, format!("{name}={v} is not a column of the {fields} fields")));
+                }
+            }
+            let center = cx.req_child_vec3(c, "center")?;
+            let flag = |name: &str, default: bool| -> Result<bool, CaseError> {
+                match c.child(name) {
+                    Some(e) => Ok(cx.bool_attr(e, "value")?.unwrap_or(default)),
+                    None => Ok(default),
+                }
+            };
+            let intrinsic = flag("intrinsic", false)?;
+            let movecenter = flag("movecenter", true)?;
+            let axes = match c.child("axes") {
+                None => ['X', 'Y', 'Z'],
+                Some(e) => {
+                    let v = cx.text_attr(e, "value")?.unwrap_or_else(|| "XYZ".to_string());
+                    // JMatrix4::CheckRotateAxes: the first three characters must each be an
+                    // upper-case X, Y or Z; DualSPHysics ignores anything after them, rsph
+                    // refuses it.
+                    let ch: Vec<char> = v.chars().collect();
+                    if ch.len() != 3 || !ch.iter().all(|a| matches!(a, 'X' | 'Y' | 'Z')) {
+                        return Err(cx.err(e, format!("axes value=\"{v}\" must be three upper-case letters X, Y or Z (XYZ, ZYZ...)")));
+                    }
+                    [ch[0], ch[1], ch[2]]
+                }
+            };
+            if path {
+                MovKind::PathFile { file, fields, fieldtime, fieldpos, fieldang, center, movecenter, intrinsic, axes }
+            } else {
+                MovKind::RotAdvFile { file, fields, fieldtime, fieldang, center, intrinsic, axes }
+            }
         }
         _ => {
             cx.unsupported(c, format!("motion type <{}>", c.name), Stage::Solver);

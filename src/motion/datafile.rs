@@ -1,4 +1,4 @@
-//! Motion data files (mvrectfile, mvrotfile): text tables read the way DualSPHysics'
+//! Motion data files (mvrectfile, mvrotfile, mvrotadvfile, mvpathfile): text tables read the way DualSPHysics'
 //! JReadDatafile reads them, and interpolated as JMotionMovActive::DfGetNewPos/DfGetNewAng do.
 //!
 //! JReadDatafile: lines starting with `#` are remarks; the separator is whichever of
@@ -130,19 +130,30 @@ fn check_times(path: &Path, rows: &[(usize, Vec<f64>)], times: &[f64]) -> Result
 /// JMotionDataMov::LoadFilePos: `fields` values per row; time and x/y/z from the given
 /// columns (a column of -1 leaves that coordinate 0).
 pub fn read_positions(path: &Path, fields: i32, fieldtime: i32, fieldxyz: [i32; 3]) -> Result<(Vec<f64>, Vec<DVec3>)> {
+    let (times, mut v) = read_triples(path, fields, fieldtime, &[fieldxyz])?;
+    Ok((times, v.remove(0)))
+}
+
+/// `fields` values per row; the time and, per entry of `groups`, a triple from the given
+/// columns (a column of -1 gives 0), as JMotionDataMov::LoadFilePos,
+/// JMotionDataRotEuler::LoadFile3Ang (one group: the angles) and JMotionDataPath::
+/// LoadPathFile (two: position, angles) read them. Returns one column of triples per group.
+pub fn read_triples(path: &Path, fields: i32, fieldtime: i32, groups: &[[i32; 3]]) -> Result<(Vec<f64>, Vec<Vec<DVec3>>)> {
     let rows = read_rows(path)?;
     let mut times = Vec::with_capacity(rows.len());
-    let mut pos = Vec::with_capacity(rows.len());
+    let mut out = vec![Vec::with_capacity(rows.len()); groups.len()];
     for (n, r) in &rows {
         if r.len() != fields as usize {
             bail!("{}:{n}: {} values, but fields={fields}", path.display(), r.len());
         }
         times.push(r[fieldtime as usize]);
         let c = |f: i32| if f >= 0 { r[f as usize] } else { 0.0 };
-        pos.push(DVec3::new(c(fieldxyz[0]), c(fieldxyz[1]), c(fieldxyz[2])));
+        for (g, o) in groups.iter().zip(&mut out) {
+            o.push(DVec3::new(c(g[0]), c(g[1]), c(g[2])));
+        }
     }
     check_times(path, &rows, &times)?;
-    Ok((times, pos))
+    Ok((times, out))
 }
 
 /// JMotionDataRotAxis::LoadFileAng: `time angle` rows (angle as written).

@@ -24,12 +24,39 @@
 //! TORAD): `anglesunits="radians"` values are converted with TODEG when read (JMotion::
 //! MovAddRotation and friends), except sinusoidal phases, which are kept in radians
 //! (degrees are converted with TORAD, JMotion::MovAddRecSinu/MovAddRotSinu).
+//!
+//! mvrotadvfile and mvpathfile (JMotionObj::ProcesTime cases RotAdvFile, RotTransFile and
+//! JMotionPos::RotateXYZ) turn the object from the orientation of the previous angles to
+//! that of the new ones about `center`:
+//!
+//! * the per-axis matrices of JMatrix4d::MatrixRotX/Y/Z turn points by +angle in the
+//!   right-hand sense about +X/+Y/+Z (counter-clockwise seen from the tip of the axis),
+//!   the opposite sense of mvrot's MatrixRot about axisp1→axisp2;
+//! * MatrixRotate(a1, a2, a3, axes, intrinsic) is R(axes[0], a1)·R(axes[1], a2)·R(axes[2], a3)
+//!   when intrinsic and R(axes[2], a3)·R(axes[1], a2)·R(axes[0], a1) when not, which are
+//!   the textbook intrinsic and extrinsic compositions applied to points;
+//! * RotateXYZ builds MatrixRotateCen(center, new, axes, !intrinsic) ·
+//!   MatrixRotateCen(center, -prev, axes, intrinsic), and MatrixRotate(-prev, axes,
+//!   intrinsic) is the inverse of MatrixRotate(prev, axes, !intrinsic). So the object's
+//!   orientation is MatrixRotate(angles, axes, **!intrinsic**): `<intrinsic value="false">`
+//!   (the default) turns points by R(axes[0], a1)·R(axes[1], a2)·R(axes[2], a3), the
+//!   textbook intrinsic rotation, and `true` by the textbook extrinsic one. rsph does the
+//!   same (see [`euler`]);
+//! * RotateXYZ *replaces* the step matrix instead of composing with it (`PosMatrix =
+//!   prev_matrix`): whatever other active movements of the object, or earlier pieces of
+//!   the same chain, did in that step before it is lost. rsph does the same
+//!   ([`ModPos::replace`]);
+//! * the centres are not carried by a parent's motion (they are not JMotionObj axes);
+//! * mvpathfile moves its centre by the path's displacement (when `movecenter`), then
+//!   rotates about it, then translates by the displacement, so the object moves with the
+//!   path and turns about the moved centre. With `movecenter="false"` the centre stays
+//!   put and each step's displacement is turned about it too.
 
 use std::f64::consts::PI;
 use std::path::Path;
 
 use anyhow::{anyhow, bail, Context, Result};
-use glam::{DAffine3, DVec3};
+use glam::{DAffine3, DMat3, DVec3};
 
 use crate::case::motion::{Motion, MotionObject, MovKind};
 
@@ -75,6 +102,12 @@ impl ModPos {
         *self = ModPos::Matrix(m * *t);
     }
 
+    /// JMotionPos::RotateXYZ(previous, new, ...) assigns the step matrix (`PosMatrix =
+    /// prev_matrix`), dropping what was composed before it in the step.
+    fn replace(&mut self, t: DAffine3) {
+        *self = ModPos::Matrix(t);
+    }
+
     /// JMotionPos::MoveMix: composes with the parent's step motion.
     fn mix(&mut self, parent: &ModPos) {
         match parent {
@@ -99,6 +132,38 @@ fn matrix_rot(ang: f64, p1: DVec3, p2: DVec3) -> DAffine3 {
     DAffine3::from_translation(p1) * DAffine3::from_axis_angle(axis, -(ang * TORAD)) * DAffine3::from_translation(-p1)
 }
 
+/// JMatrix4d::MatrixRotate(ang.x, ang.y, ang.z, axes, intrinsic), angles in degrees:
+/// `intrinsic` multiplies the per-axis rotations in the order of `axes`, otherwise in the
+/// reverse order. Each per-axis matrix (MatrixRotX/Y/Z) is glam's right-hand rotation.
+/// A zero angle is skipped, as DualSPHysics does (`if(ang)`).
+fn euler(ang: DVec3, axes: [char; 3], intrinsic: bool) -> DMat3 {
+    let one = |k: usize| {
+        let a = ang[k] * TORAD;
+        if ang[k] == 0.0 {
+            return DMat3::IDENTITY;
+        }
+        match axes[k] {
+            'X' => DMat3::from_rotation_x(a),
+            'Y' => DMat3::from_rotation_y(a),
+            _ => DMat3::from_rotation_z(a),
+        }
+    };
+    if intrinsic {
+        one(0) * one(1) * one(2)
+    } else {
+        one(2) * one(1) * one(0)
+    }
+}
+
+/// JMotionPos::RotateXYZ(prev, new, center, axes, intrinsic): MatrixRotateCen(center,
+/// new, axes, !intrinsic) · MatrixRotateCen(center, -prev, axes, intrinsic), i.e. from the
+/// orientation euler(prev, !intrinsic) to euler(new, !intrinsic) about `center` (see the
+/// module doc for the flag's inversion).
+fn rotate_xyz(prev: DVec3, new: DVec3, center: DVec3, axes: [char; 3], intrinsic: bool) -> DAffine3 {
+    let r = euler(new, axes, !intrinsic) * euler(-prev, axes, intrinsic);
+    DAffine3::from_translation(center) * DAffine3::from_mat3(r) * DAffine3::from_translation(-center)
+}
+
 /// A movement definition with angles in degrees and phases in radians. `axis`/`center` index
 /// the object's points, which the parent's motion carries along.
 #[derive(Debug, Clone)]
@@ -117,6 +182,10 @@ enum Kind {
     CirSinu { freq: f64, ampl: f64, phase: Option<f64>, axis: usize, center: usize },
     RectFile { times: Vec<f64>, pos: Vec<DVec3> },
     RotFile { times: Vec<f64>, ang: Vec<f64>, axis: usize },
+    /// Angles in degrees; `intrinsic` as written in the case.
+    RotAdvFile { times: Vec<f64>, ang: Vec<DVec3>, center: DVec3, axes: [char; 3], intrinsic: bool },
+    /// `center` indexes [`Obj::centers`], which the movement moves along its path.
+    PathFile { times: Vec<f64>, pos: Vec<DVec3>, ang: Vec<DVec3>, center: usize, movecenter: bool, axes: [char; 3], intrinsic: bool },
 }
 
 #[derive(Debug, Clone)]
@@ -144,6 +213,8 @@ struct Active {
     phaseuni: f64,
     last_pos: DVec3,
     last_ang: f64,
+    /// DfLastAngXYZ (mvrotadvfile, mvpathfile).
+    last_angs: DVec3,
 }
 
 impl Active {
@@ -160,6 +231,7 @@ impl Active {
             phaseuni: 0.0,
             last_pos: DVec3::ZERO,
             last_ang: 0.0,
+            last_angs: DVec3::ZERO,
         };
         a.enter(movs);
         a
@@ -184,6 +256,7 @@ impl Active {
         self.phaseuni = 0.0;
         self.last_pos = DVec3::ZERO;
         self.last_ang = 0.0;
+        self.last_angs = DVec3::ZERO;
         match &m.kind {
             Kind::Still => {}
             Kind::Rect { vel } => self.vel = *vel,
@@ -194,6 +267,11 @@ impl Active {
             Kind::RotSinu { phase, .. } | Kind::CirSinu { phase, .. } => self.phaseuni = phase.unwrap_or(phaseunip),
             Kind::RectFile { pos, .. } => self.last_pos = pos[0],
             Kind::RotFile { ang, .. } => self.last_ang = ang[0],
+            Kind::RotAdvFile { ang, .. } => self.last_angs = ang[0],
+            Kind::PathFile { pos, ang, .. } => {
+                self.last_pos = pos[0];
+                self.last_angs = ang[0];
+            }
         }
     }
 
@@ -218,6 +296,13 @@ struct Obj {
     /// Axis ends and circular `ref` points (as (p, p)), carried by the parent's motion
     /// (JMotionObj::Axis, moved in ProcesTime whether or not the movement is active).
     points: Vec<[DVec3; 2]>,
+    /// mvpathfile centres, one per such movement. DualSPHysics moves the centre of the
+    /// movement itself (JMotionMovPathFile::Center, `mv->Center += dpos`), not of the active
+    /// movement, so it is kept here per movement: it survives the movement ending and being
+    /// started again (a `next` loop, another `<begin>`) and is shared by two active copies.
+    /// That also keeps the centre on the body, which has moved on by the same
+    /// displacements; a per-activation centre would snap back while the body does not.
+    centers: Vec<DVec3>,
     active: Vec<Active>,
     pos: ModPos,
     moving: bool,
@@ -243,7 +328,7 @@ pub struct MotionSystem {
 
 impl MotionSystem {
     /// Builds from the parsed case motion; `dir` is the case folder (relative file names of
-    /// mvrectfile/mvrotfile resolve there, as JMotionDataMov::LoadFilePos does for a name
+    /// data files resolve there, as JMotionDataMov::LoadFilePos does for a name
     /// without a directory).
     pub fn new(m: &Motion, dir: &Path) -> Result<MotionSystem> {
         let mut sys = MotionSystem { objs: Vec::new(), events: Vec::new(), next_event: 0 };
@@ -268,9 +353,10 @@ impl MotionSystem {
             None => "obj".to_string(),
         };
         let mut points = Vec::new();
+        let mut centers = Vec::new();
         let mut movs = Vec::new();
         for mv in &o.movs {
-            let kind = convert(&mv.kind, mv.radians, &mut points, dir).with_context(|| format!("motion: {what}, movement id={}", mv.id))?;
+            let kind = convert(&mv.kind, mv.radians, &mut points, &mut centers, dir).with_context(|| format!("motion: {what}, movement id={}", mv.id))?;
             movs.push(MovDef { id: mv.id, time: mv.duration, next: None, kind });
         }
         for (i, mv) in o.movs.iter().enumerate() {
@@ -285,7 +371,7 @@ impl MotionSystem {
             let k = movs.iter().position(|d| d.id == b.mov).ok_or_else(|| anyhow!("motion: {what}: <begin mov={}> names a missing movement", b.mov))?;
             begins.push(Event { obj: me, mov: k, start: b.start, finish: b.finish.unwrap_or(-1.0) });
         }
-        self.objs.push(Obj { reference: o.mkbound.map(u32::from), parent, movs, points, active: Vec::new(), pos: ModPos::IDENTITY, moving: false });
+        self.objs.push(Obj { reference: o.mkbound.map(u32::from), parent, movs, points, centers, active: Vec::new(), pos: ModPos::IDENTITY, moving: false });
         for c in &o.children {
             self.add(c, Some(me), dir)?;
         }
@@ -344,7 +430,7 @@ impl MotionSystem {
             if !o.active.is_empty() {
                 o.pos = ModPos::IDENTITY;
                 for a in &mut o.active {
-                    modif |= advance(a, &o.movs, &mut o.points, &mut o.pos, t, dt);
+                    modif |= advance(a, &o.movs, &mut o.points, &mut o.centers, &mut o.pos, t, dt);
                 }
                 o.active.retain(|a| tfin <= a.finish);
             }
@@ -375,7 +461,7 @@ impl MotionSystem {
 /// One active movement over the step [t, t+dt] (the body of JMotionObj::ProcesTime's loop
 /// over active movements). Returns whether anything moved. The arithmetic (what is
 /// subtracted from what) is kept as in DualSPHysics so rounding of switch times agrees.
-fn advance(a: &mut Active, movs: &[MovDef], points: &mut [[DVec3; 2]], pos: &mut ModPos, t: f64, dt: f64) -> bool {
+fn advance(a: &mut Active, movs: &[MovDef], points: &mut [[DVec3; 2]], centers: &mut [DVec3], pos: &mut ModPos, t: f64, dt: f64) -> bool {
     let tfin = t + dt;
     let mut modif = false;
     let mut dt2 = dt;
@@ -389,7 +475,7 @@ fn advance(a: &mut Active, movs: &[MovDef], points: &mut [[DVec3; 2]], pos: &mut
             dtmov -= a.start - t2;
         }
         if dtmov > 0.0 || a.flash {
-            modif |= apply(a, m, points, pos, t, dtmov);
+            modif |= apply(a, m, points, centers, pos, t, dtmov);
         }
         let mut rep = false;
         if (dtover > 0.0 || dtmov == 0.0) && m.next.is_some() {
@@ -407,7 +493,7 @@ fn advance(a: &mut Active, movs: &[MovDef], points: &mut [[DVec3; 2]], pos: &mut
 /// Applies `dtmov` seconds of movement `m` (or, for a flash, all of it). `t` is the step's
 /// start: file motions look up the file at (t - start) + dtmov past the file's first time,
 /// as JMotionObj::ProcesTime does.
-fn apply(a: &mut Active, m: &MovDef, points: &mut [[DVec3; 2]], pos: &mut ModPos, t: f64, dtmov: f64) -> bool {
+fn apply(a: &mut Active, m: &MovDef, points: &mut [[DVec3; 2]], centers: &mut [DVec3], pos: &mut ModPos, t: f64, dtmov: f64) -> bool {
     let tt = if a.flash { -m.time } else { dtmov };
     // Circular motions turn the reference point and translate the object by its
     // displacement (the object itself does not turn).
@@ -479,13 +565,32 @@ fn apply(a: &mut Active, m: &MovDef, points: &mut [[DVec3; 2]], pos: &mut ModPos
             pos.transform(&matrix_rot(new - a.last_ang, p1, p2));
             a.last_ang = new;
         }
+        Kind::RotAdvFile { times, ang, center, axes, intrinsic } => {
+            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let new = datafile::interp(times, ang, tf);
+            pos.replace(rotate_xyz(a.last_angs, new, *center, *axes, *intrinsic));
+            a.last_angs = new;
+        }
+        Kind::PathFile { times, pos: p, ang, center, movecenter, axes, intrinsic } => {
+            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let newpos = datafile::interp(times, p, tf);
+            let d = newpos - a.last_pos;
+            let new = datafile::interp(times, ang, tf);
+            if *movecenter {
+                centers[*center] += d;
+            }
+            pos.replace(rotate_xyz(a.last_angs, new, centers[*center], *axes, *intrinsic));
+            pos.translate(d);
+            a.last_angs = new;
+            a.last_pos = newpos;
+        }
     }
     true
 }
 
 /// Parsed movement → kinematic definition, converting units as JMotion::MovAdd* do and
 /// loading data files.
-fn convert(k: &MovKind, radians: bool, points: &mut Vec<[DVec3; 2]>, dir: &Path) -> Result<Kind> {
+fn convert(k: &MovKind, radians: bool, points: &mut Vec<[DVec3; 2]>, centers: &mut Vec<DVec3>, dir: &Path) -> Result<Kind> {
     let deg = |v: f64| if radians { v * TODEG } else { v };
     let phase = |v: f64| if radians { v } else { v * TORAD };
     let mut axis = |p1: DVec3, p2: DVec3| {
@@ -527,6 +632,25 @@ fn convert(k: &MovKind, radians: bool, points: &mut Vec<[DVec3; 2]>, dir: &Path)
                 ang.iter_mut().for_each(|a| *a *= TODEG);
             }
             Kind::RotFile { times, ang, axis: axis(*p1, *p2) }
+        }
+        MovKind::RotAdvFile { file, fields, fieldtime, fieldang, center, intrinsic, axes } => {
+            let (times, mut g) = datafile::read_triples(&datafile::resolve(dir, file), *fields, *fieldtime, &[*fieldang])?;
+            let mut ang = g.remove(0);
+            // JMotionDataRotEuler::LoadFile3Ang: radians in the file become degrees.
+            if radians {
+                ang.iter_mut().for_each(|a| *a *= TODEG);
+            }
+            Kind::RotAdvFile { times, ang, center: *center, axes: *axes, intrinsic: *intrinsic }
+        }
+        MovKind::PathFile { file, fields, fieldtime, fieldpos, fieldang, center, movecenter, intrinsic, axes } => {
+            let (times, mut g) = datafile::read_triples(&datafile::resolve(dir, file), *fields, *fieldtime, &[*fieldpos, *fieldang])?;
+            let (pos, mut ang) = (g.remove(0), g.remove(0));
+            // JMotionDataPath::LoadPathFile: radians become degrees (positions stay metres).
+            if radians {
+                ang.iter_mut().for_each(|a| *a *= TODEG);
+            }
+            centers.push(*center);
+            Kind::PathFile { times, pos, ang, center: centers.len() - 1, movecenter: *movecenter, axes: *axes, intrinsic: *intrinsic }
         }
         MovKind::Other(name) => bail!("motion type <{name}> is not supported"),
     })

@@ -370,3 +370,254 @@ fn data_file_errors_name_the_line() {
     assert!(e.contains("bad.csv:1:") && e.contains("\"time\""), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A fresh temp folder with the given files.
+fn temp_files(tag: &str, files: &[(&str, &str)]) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("rsph-motion-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    dir
+}
+
+/// Per-axis rotations written out from JMatrix4d::MatrixRotX/Y/Z (angles in degrees),
+/// rows as in the source, so the checks do not lean on glam's own rotation builders.
+fn hand_rot(axis: char, deg: f64) -> glam::DMat3 {
+    let (c, s) = (deg.to_radians().cos(), deg.to_radians().sin());
+    let rows = match axis {
+        'X' => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        'Y' => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    };
+    glam::DMat3::from_cols_array_2d(&rows).transpose()
+}
+
+#[test]
+fn rotadvfile_quarter_turn_about_z_extrinsic_intrinsic_degrees_radians() {
+    let dir = temp_files(
+        "adv90",
+        &[("deg.txt", "# time a1 a2 a3\n0 0 0 0\n1 0 0 90\n"), ("rad.csv", "#t,a3,a1,a2\n0,0,0,0\n1,1.5707963267948966,0,0\n")],
+    );
+    let m = motion(
+        r#"<motion>
+            <objreal ref="1"><begin mov="1" start="0"/>
+                <mvrotadvfile id="1" duration="5"><file name="deg.txt"/><center x="1" y="0" z="0"/></mvrotadvfile>
+            </objreal>
+            <objreal ref="2"><begin mov="1" start="0"/>
+                <mvrotadvfile id="1" duration="5"><file name="deg.txt"/><center x="1" y="0" z="0"/>
+                    <intrinsic value="true"/><axes value="XYZ"/></mvrotadvfile>
+            </objreal>
+            <objreal ref="3"><begin mov="1" start="0"/>
+                <mvrotadvfile id="1" duration="5" anglesunits="radians">
+                    <file name="rad.csv" fields="4" fieldtime="0" fieldang1="2" fieldang2="3" fieldang3="1"/>
+                    <center x="1" y="0" z="0"/></mvrotadvfile>
+            </objreal>
+        </motion>"#,
+    );
+    let mut sys = MotionSystem::new(&m, &dir).expect("system");
+    let mut track = Track::default();
+    let mut worst = [0.0f64; 3];
+    run(&mut sys, &mut track, &mut Rng(4242), 1.5, 0.03, |t, tr| {
+        // Counter-clockwise about +z (MatrixRotZ), the opposite sense of mvrot.
+        let a = (90.0 * t.min(1.0)).to_radians();
+        let want = DVec3::new(1.0 + a.cos(), a.sin(), 0.0);
+        for (k, r) in [1, 2, 3].into_iter().enumerate() {
+            worst[k] = worst[k].max((tr.point(r, DVec3::new(2.0, 0.0, 0.0)) - want).length());
+        }
+    });
+    println!("largest error: extrinsic {:.3e}, intrinsic {:.3e}, radians {:.3e}", worst[0], worst[1], worst[2]);
+    for r in [1, 2, 3] {
+        assert_close(&format!("ref {r} at the end"), track.point(r, DVec3::new(2.0, 0.0, 0.0)), DVec3::new(1.0, 1.0, 0.0), 1e-12);
+    }
+    assert!(worst.iter().all(|&w| w < 1e-12), "{worst:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rotadvfile_two_axes_intrinsic_and_extrinsic_differ() {
+    // Angles (a1, a2, a3) go linearly from 0 to (90, 90, 0) and to (60, 40, 20) over 1 s.
+    let dir = temp_files("adv2", &[("a.txt", "0 0 0 0\n1 90 90 0\n"), ("b.txt", "0 0 0 0\n1 60 40 20\n")]);
+    let obj = |r: u32, file: &str, axes: &str, intrinsic: bool| {
+        format!(
+            r#"<objreal ref="{r}"><begin mov="1" start="0"/><mvrotadvfile id="1" duration="2"><file name="{file}"/>
+            <center x="0.5" y="-1" z="2"/><intrinsic value="{intrinsic}"/><axes value="{axes}"/></mvrotadvfile></objreal>"#
+        )
+    };
+    let xml = format!(
+        "<motion>{}{}{}{}{}{}</motion>",
+        obj(1, "a.txt", "XYZ", false),
+        obj(2, "a.txt", "XYZ", true),
+        obj(3, "b.txt", "XYZ", false),
+        obj(4, "b.txt", "XYZ", true),
+        obj(5, "b.txt", "ZXZ", false),
+        obj(6, "b.txt", "ZXZ", true)
+    );
+    let mut sys = MotionSystem::new(&motion(&xml), &dir).expect("system");
+    // JMotionPos::RotateXYZ turns points by MatrixRotate(angles, axes, !intrinsic):
+    // intrinsic="false" multiplies in the order of the axes, "true" in reverse order.
+    let orient = |axes: &str, intrinsic: bool, ang: [f64; 3]| {
+        let ax: Vec<char> = axes.chars().collect();
+        let r: Vec<glam::DMat3> = (0..3).map(|k| hand_rot(ax[k], ang[k])).collect();
+        if intrinsic {
+            r[2] * r[1] * r[0]
+        } else {
+            r[0] * r[1] * r[2]
+        }
+    };
+    let c = DVec3::new(0.5, -1.0, 2.0);
+    let p0 = DVec3::new(1.3, 0.2, -0.4);
+    let cases = [(1, [90.0, 90.0, 0.0], "XYZ", false), (2, [90.0, 90.0, 0.0], "XYZ", true), (3, [60.0, 40.0, 20.0], "XYZ", false), (4, [60.0, 40.0, 20.0], "XYZ", true), (5, [60.0, 40.0, 20.0], "ZXZ", false), (6, [60.0, 40.0, 20.0], "ZXZ", true)];
+    let mut track = Track::default();
+    let mut worst = [0.0f64; 6];
+    run(&mut sys, &mut track, &mut Rng(777), 1.2, 0.04, |t, tr| {
+        let f = t.min(1.0);
+        for (k, &(r, end, axes, intr)) in cases.iter().enumerate() {
+            let want = c + orient(axes, intr, [end[0] * f, end[1] * f, end[2] * f]) * (p0 - c);
+            worst[k] = worst[k].max((tr.point(r, p0) - want).length());
+        }
+    });
+    println!("largest errors along the way: {worst:?}");
+    assert!(worst.iter().all(|&w| w < 1e-12), "{worst:?}");
+    // (90, 90, 0) about XYZ from the centre: +x goes to +y (intrinsic="false": Rx·Ry, the
+    // textbook intrinsic X-Y'-Z'') or to -z (intrinsic="true": Ry·Rx, textbook extrinsic).
+    assert_close("XYZ (90,90,0) intrinsic=false", track.point(1, c + DVec3::X), c + DVec3::Y, 1e-12);
+    assert_close("XYZ (90,90,0) intrinsic=true", track.point(2, c + DVec3::X), c - DVec3::Z, 1e-12);
+    let d = (track.point(3, p0) - track.point(4, p0)).length();
+    println!("(60,40,20) XYZ: intrinsic and extrinsic end {d:.3} m apart");
+    assert!(d > 0.1, "intrinsic and extrinsic should differ");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn pathfile_moves_and_turns_with_and_without_movecenter() {
+    // Translation by +x in the first second, then a quarter turn about z in the next.
+    let seq = "# t x y z a1 a2 a3\n0 0 0 0 0 0 0\n1 1 0 0 0 0 0\n2 1 0 0 0 0 90\n";
+    // Both at once, angles in radians.
+    let both = "0 0 0 0 0 0 0\n1 1 0 0 0 0 1.5707963267948966\n";
+    let dir = temp_files("path", &[("seq.txt", seq), ("both.txt", both)]);
+    let m = motion(
+        r#"<motion>
+            <objreal ref="1"><begin mov="1" start="0"/>
+                <mvpathfile id="1" duration="5"><file name="seq.txt"/><center x="0" y="0" z="0"/></mvpathfile></objreal>
+            <objreal ref="2"><begin mov="1" start="0"/>
+                <mvpathfile id="1" duration="5"><file name="seq.txt"/><center x="0" y="0" z="0"/><movecenter value="false"/></mvpathfile></objreal>
+            <objreal ref="3"><begin mov="1" start="0"/>
+                <mvpathfile id="1" duration="5" anglesunits="radians"><file name="both.txt" fields="7"/><center x="0.5" y="0" z="0"/></mvpathfile></objreal>
+        </motion>"#,
+    );
+    let mut sys = MotionSystem::new(&m, &dir).expect("system");
+    let p0 = DVec3::new(2.0, 0.0, 0.0);
+    let rz = |deg: f64| hand_rot('Z', deg);
+    let mut track = Track::default();
+    let mut worst = [0.0f64; 3];
+    run(&mut sys, &mut track, &mut Rng(99), 2.5, 0.03, |t, tr| {
+        let (s, th) = (t.min(1.0), 90.0 * (t - 1.0).clamp(0.0, 1.0));
+        // movecenter: the centre rides along to (s, 0, 0) and the body turns about it.
+        let w1 = DVec3::new(s, 0.0, 0.0) + rz(th) * DVec3::new(2.0, 0.0, 0.0);
+        // fixed centre: the translated body turns about the origin.
+        let w2 = rz(th) * DVec3::new(2.0 + s, 0.0, 0.0);
+        let w3 = DVec3::new(0.5 + s, 0.0, 0.0) + rz(90.0 * s) * DVec3::new(1.5, 0.0, 0.0);
+        for (k, w) in [w1, w2, w3].into_iter().enumerate() {
+            worst[k] = worst[k].max((tr.point(k as u32 + 1, p0) - w).length());
+        }
+    });
+    println!("largest errors: movecenter {:.3e}, fixed centre {:.3e}, simultaneous {:.3e}", worst[0], worst[1], worst[2]);
+    assert_close("movecenter=true at the end", track.point(1, p0), DVec3::new(1.0, 2.0, 0.0), 1e-12);
+    assert_close("movecenter=false at the end", track.point(2, p0), DVec3::new(0.0, 3.0, 0.0), 1e-12);
+    assert_close("simultaneous at the end", track.point(3, p0), DVec3::new(1.5, 1.5, 0.0), 1e-12);
+    assert!(worst.iter().all(|&w| w < 1e-12), "{worst:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn pathfile_centre_stays_on_the_body_through_a_loop() {
+    // The movement repeats (next = itself): the body goes +1 in x per pass while turning a
+    // quarter about z about its centre, which keeps following it (DualSPHysics moves the
+    // movement's own centre, and that survives the restart).
+    let dir = temp_files("pathloop", &[("p.txt", "0 0 0 0 0 0 0\n1 1 0 0 0 0 90\n")]);
+    let m = motion(
+        r#"<motion><objreal ref="1"><begin mov="1" start="0"/>
+            <mvpathfile id="1" duration="1" next="1"><file name="p.txt"/><center x="0" y="0" z="0"/></mvpathfile>
+        </objreal></motion>"#,
+    );
+    let steps = |dts: &[f64]| {
+        let mut sys = MotionSystem::new(&m, &dir).expect("system");
+        let mut track = Track::default();
+        let mut t = 0.0;
+        for &dt in dts {
+            track.apply(&sys.step(t, dt));
+            t += dt;
+        }
+        assert_eq!(t, 2.0);
+        (track.point(1, DVec3::X), track.point(1, DVec3::ZERO))
+    };
+    // Steps that land on the switch at t = 1: after two passes the centre is at (2,0,0) and
+    // the body has turned 180°.
+    let (body, centre) = steps(&[0.125; 16]);
+    assert_close("body point after two passes", body, DVec3::new(1.0, 0.0, 0.0), 1e-12);
+    assert_close("centre point after two passes", centre, DVec3::new(2.0, 0.0, 0.0), 1e-12);
+    // A step [0.875, 1.125] across the switch: RotateXYZ of the second pass replaces the
+    // step matrix, so the end of the first pass (0.875 → 1: 11.25° and 0.125 m) is lost,
+    // while the centre has still moved on to (1,0,0) (DualSPHysics does the same).
+    let mut dts = vec![0.125; 7];
+    dts.push(0.25);
+    dts.extend([0.125; 7]);
+    let (body, _) = steps(&dts);
+    let a = 78.75f64.to_radians();
+    let at_0875 = DVec3::new(0.875 + a.cos(), a.sin(), 0.0);
+    let want = DVec3::new(2.0, 0.0, 0.0) + hand_rot('Z', 90.0) * (at_0875 - DVec3::new(1.0, 0.0, 0.0));
+    assert_close("body point with a step across the switch", body, want, 1e-12);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rotadvfile_replaces_earlier_motion_of_the_step() {
+    // DualSPHysics' RotateXYZ assigns the step matrix: an mvrect activated before it on the
+    // same object is lost while the rotation runs (JMotionPos::RotateXYZ, PosMatrix =
+    // prev_matrix). The rect alone moves the object 0.5 m in the first 0.5 s.
+    let dir = temp_files("replace", &[("z.txt", "0 0 0 0\n1 0 0 0\n")]);
+    let m = motion(
+        r#"<motion><objreal ref="1"><begin mov="1" start="0"/><begin mov="2" start="0.5"/>
+            <mvrect id="1" duration="1"><vel x="1" y="0" z="0"/></mvrect>
+            <mvrotadvfile id="2" duration="1"><file name="z.txt"/><center x="0" y="0" z="0"/></mvrotadvfile>
+        </objreal></motion>"#,
+    );
+    let mut sys = MotionSystem::new(&m, &dir).expect("system");
+    let mut track = Track::default();
+    let mut t = 0.0;
+    for _ in 0..10 {
+        track.apply(&sys.step(t, 0.1));
+        t += 0.1;
+    }
+    assert_close("rect lost once the rotation is active", track.point(1, DVec3::ZERO), DVec3::new(0.5, 0.0, 0.0), 1e-12);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rotadvfile_and_pathfile_parse_errors() {
+    let err = |body: &str| {
+        let xml = format!(r#"<motion><objreal ref="1"><begin mov="1" start="0"/>{body}</objreal></motion>"#);
+        let doc = Document::parse(&xml, Path::new("test.xml")).expect("xml");
+        let e = Motion::read(&mut Ctx::new("test.xml"), &doc.root).expect_err("should be refused").to_string();
+        println!("{e}");
+        e
+    };
+    let c = r#"<center x="0" y="0" z="0"/>"#;
+    assert!(err(&format!(r#"<mvrotadvfile id="1" duration="1">{c}</mvrotadvfile>"#)).contains("<file name"));
+    assert!(err(r#"<mvrotadvfile id="1" duration="1"><file name="a"/></mvrotadvfile>"#).contains("center"));
+    assert!(err(r#"<mvpathfile id="1" duration="1"><file name="a"/></mvpathfile>"#).contains("center"));
+    for bad in ["xyz", "XY", "XYZX", "XAZ", ""] {
+        let e = err(&format!(r#"<mvrotadvfile id="1" duration="1"><file name="a"/>{c}<axes value="{bad}"/></mvrotadvfile>"#));
+        assert!(e.contains("axes value"), "{bad}: {e}");
+    }
+    assert!(err(&format!(r#"<mvrotadvfile id="1" duration="1"><file name="a" fieldang1="-1" fieldang2="-1" fieldang3="-1"/>{c}</mvrotadvfile>"#)).contains("angle field"));
+    assert!(err(&format!(r#"<mvpathfile id="1" duration="1"><file name="a" fields="6"/>{c}</mvpathfile>"#)).contains("fieldang3=6"));
+    assert!(err(&format!(r#"<mvpathfile id="1" duration="1"><file name="a" fieldtime="7"/>{c}</mvpathfile>"#)).contains("fieldtime=7"));
+    assert!(err(&format!(r#"<mvpathfile id="1" duration="1"><file name="a"/>{c}<movecenter value="maybe"/></mvpathfile>"#)).contains("boolean"));
+    // Accepted: repeated axes (XXY passes CheckRotateAxes) and a path without position fields.
+    let ok = motion(&format!(
+        r#"<motion><objreal ref="1"><begin mov="1" start="0"/><mvpathfile id="1" duration="1"><file name="a" fieldx="-1" fieldy="-1" fieldz="-1"/>{c}<axes value="XXY"/></mvpathfile></objreal></motion>"#
+    ));
+    assert!(matches!(&ok.objects[0].movs[0].kind, crate::case::motion::MovKind::PathFile { axes: ['X', 'X', 'Y'], movecenter: true, intrinsic: false, fields: 7, .. }));
+}
