@@ -167,3 +167,38 @@ fn restart_continues_the_motion() {
     assert!(worst < 1e-6, "the restarted walls are {worst} m from the closed form");
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// The file-driven rotations: CaseMotion2D with the flap on `mvrotadvfile` (angles from
+/// flap_angles.csv: 10° sin(2π·0.7 t) about y, XYZ, intrinsic="false", started at 0.05 s) and the
+/// stirrer on `mvpathfile` (stirrer_path.csv: a path in x and z plus 60 t² degrees about y, its
+/// centre moving with the path), against the real DualSPHysics v5.4 run of the same particles
+/// (compat-tests/data/motion2d_files).
+#[test]
+fn file_driven_rotations_match_dualsphysics() {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/motion2d_files");
+    let out = std::env::temp_dir().join(format!("rsph-motion2d-files-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let case = d.join("CaseMotionFiles2D");
+    assert_eq!(compat_tests::rsph_cli(&["run", case.to_str().unwrap(), out.to_str().unwrap(), "-tmax:1", "-tout:0.1"]), 0);
+    for k in [5, 10] {
+        let ours = PartData::read(out.join(format!("data/Part_{k:04}.bi4"))).expect("our Part");
+        let ds = PartData::read(d.join(format!("dsph54/data/Part_{k:04}.bi4"))).expect("DualSPHysics Part");
+        let at: HashMap<u32, [f64; 3]> = ds.idp.iter().zip(&ds.pos).map(|(&i, &p)| (i, p)).collect();
+        let mut worst: f64 = 0.0;
+        let mut n = 0;
+        for (&id, p) in ours.idp.iter().zip(&ours.pos) {
+            // The flap (291..380) and the stirrer (381..405).
+            if (291..406).contains(&id) {
+                let q = at[&id];
+                worst = worst.max(((p[0] - q[0]).powi(2) + (p[2] - q[2]).powi(2)).sqrt());
+                n += 1;
+            }
+        }
+        println!("Part {k} (t = {:.6} / {:.6} s): {n} file-driven wall particles, max |dpos| vs DualSPHysics {worst:.3e} m", ours.time, ds.time);
+        assert_eq!(n, 115);
+        assert!((ours.time - ds.time).abs() < 1e-5, "Part times {} and {}", ours.time, ds.time);
+        // Single-precision Parts and Part times a few µs apart: 2e-6 m.
+        assert!(worst < 2e-6, "the file-driven walls are {worst} m from DualSPHysics' at Part {k}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
