@@ -423,6 +423,15 @@ mod tests {
     }
 
     #[test]
+    fn motion_summary_lists_each_chain() {
+        let c = load_str(include_str!("../../xml-cases/CaseMotion2D/CaseMotion2D_Def.xml")).unwrap();
+        let s = c.motion.summary();
+        assert_eq!(s.len(), 3, "{s:?}");
+        assert_eq!(s[0], "objreal ref=10: begin mov 1 from 0.1 s; 1 mvrectace 0.4 s -> 2; 2 mvrect 0.3 s -> 4; 4 mvrectace 0.4 s -> 3; 3 wait 0.2 s -> 5; 5 mvrectsinu 1 s");
+        assert_eq!(s[1], "objreal ref=11: begin mov 1 from 0.253 s; 1 mvrotsinu 10 s");
+    }
+
+    #[test]
     fn unknown_commands_are_refused_with_their_path() {
         let s = REAL.replace("<setmkbound mk=\"0\" />", "<setmkbound mk=\"0\" /><drawwave depth=\"1\"/>");
         let c = load_str(&s).unwrap();

@@ -66,6 +66,30 @@ pub enum MovKind {
     Other(String),
 }
 
+impl MovKind {
+    /// The element name it is written with.
+    pub fn xml_name(&self) -> &str {
+        match self {
+            MovKind::Wait => "wait",
+            MovKind::Null => "mvnull",
+            MovKind::Rect { .. } => "mvrect",
+            MovKind::RectAce { .. } => "mvrectace",
+            MovKind::Rot { .. } => "mvrot",
+            MovKind::RotAce { .. } => "mvrotace",
+            MovKind::Cir { .. } => "mvcir",
+            MovKind::CirAce { .. } => "mvcirace",
+            MovKind::RectSinu { .. } => "mvrectsinu",
+            MovKind::RotSinu { .. } => "mvrotsinu",
+            MovKind::CirSinu { .. } => "mvcirsinu",
+            MovKind::RectFile { .. } => "mvrectfile",
+            MovKind::RotFile { .. } => "mvrotfile",
+            MovKind::RotAdvFile { .. } => "mvrotadvfile",
+            MovKind::PathFile { .. } => "mvpathfile",
+            MovKind::Other(n) => n,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mov {
     pub id: u32,
@@ -126,6 +150,43 @@ impl Motion {
             seen.push(r);
         }
         Ok(m)
+    }
+
+    /// One line per object, nested objects indented: its begins and its chain of movements
+    /// (`rsph info`).
+    pub fn summary(&self) -> Vec<String> {
+        fn walk(o: &MotionObject, depth: usize, out: &mut Vec<String>) {
+            let who = match o.mkbound {
+                Some(r) => format!("objreal ref={r}"),
+                None => "obj".to_string(),
+            };
+            let begins: Vec<String> = o
+                .begins
+                .iter()
+                .map(|b| match b.finish {
+                    // Read at f32 precision: shown as written.
+                    Some(f) => format!("mov {} from {} s to {} s", b.mov, b.start as f32, f as f32),
+                    None => format!("mov {} from {} s", b.mov, b.start as f32),
+                })
+                .collect();
+            let movs: Vec<String> = o
+                .movs
+                .iter()
+                .map(|m| {
+                    let next = m.next.map(|n| format!(" -> {n}")).unwrap_or_default();
+                    format!("{} {} {} s{next}", m.id, m.kind.xml_name(), m.duration as f32)
+                })
+                .collect();
+            out.push(format!("{}{who}: begin {}; {}", "  ".repeat(depth), begins.join(", "), movs.join("; ")));
+            for c in &o.children {
+                walk(c, depth + 1, out);
+            }
+        }
+        let mut out = Vec::new();
+        for o in &self.objects {
+            walk(o, 0, &mut out);
+        }
+        out
     }
 
     /// Every mkbound that has an imposed motion, in file order.

@@ -65,6 +65,13 @@ pub fn report(case: &Case) -> Report {
             let _ = writeln!(s, "  {:<8} mk {:>4} ({t} {:>3}) {:>10}  ids {}..{}", b.kind.xml_name(), b.mk, b.mktype, b.count, b.begin, b.begin + b.count);
         }
     }
+    if !case.motion.objects.is_empty() {
+        let refs = if case.motion.by_refmotion { "refmotion" } else { "mkbound" };
+        let _ = writeln!(s, "\nMotion (objreal ref = {refs}; movement id, type, duration, next):");
+        for l in case.motion.summary() {
+            let _ = writeln!(s, "  {l}");
+        }
+    }
     if let Some(e) = &gencase_error {
         let _ = writeln!(s, "\nGencase refused: {e}");
     }
