@@ -394,14 +394,6 @@ impl MotionSystem {
         e.reverse();
     }
 
-    /// The objreal `ref` values that exist (sorted, unique).
-    pub fn refs(&self) -> Vec<u32> {
-        let mut r: Vec<u32> = self.objs.iter().filter_map(|o| o.reference).collect();
-        r.sort_unstable();
-        r.dedup();
-        r
-    }
-
     /// Advances the motion from time t to t+dt (calls come in order, t = previous t+dt) and
     /// returns, per objreal ref (in increasing ref order), the motion of that step; refs not
     /// moving in this step are absent. "Moving" is DualSPHysics' notion: some movement other

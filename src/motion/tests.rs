@@ -89,7 +89,6 @@ fn rect_wait_rectace_chain_with_velocity_carry_and_loop() {
             <mvrectace id="4" duration="0.5" next="1"><ace x="0" y="-2" z="0"/></mvrectace>
         </objreal></motion>"#,
     );
-    assert_eq!(sys.refs(), vec![7]);
     let closed = |t: f64| {
         let n = (t / 1.75).floor();
         let r = t - n * 1.75;
@@ -284,7 +283,6 @@ fn child_turns_about_an_axis_its_parent_carries() {
             </objreal>
         </obj></motion>"#,
     );
-    assert_eq!(sys.refs(), vec![1, 2]);
     let mut track = Track::default();
     let mut worst: f64 = 0.0;
     let closed = |t: f64, p0: DVec3| {
