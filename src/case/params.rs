@@ -33,7 +33,17 @@ pub struct SimulationDomain {
     pub posmax: [DomainBound; 3],
 }
 
-type DomainEdit = Box<dyn FnOnce(&mut SimulationDomain)>;
+impl SimulationDomain {
+    /// Every limit `default`: the particles' box (plus DualSPHysics' border).
+    pub const DEFAULT: SimulationDomain = SimulationDomain { posmin: [DomainBound::Default; 3], posmax: [DomainBound::Default; 3] };
+}
+
+/// One domain limit set by a deprecated key (IncZ, DomainFixedXmin..): side, axis, value.
+struct LegacyLimit {
+    max: bool,
+    axis: usize,
+    bound: DomainBound,
+}
 
 /// The parameters, typed. Names follow the XML keys.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,9 +162,10 @@ impl Parameters {
         for c in el.elements() {
             match c.name.to_ascii_lowercase().as_str() {
                 "parameter" => {
-                    if let Some(d) = p.read_one(cx, c)? {
-                        let dom = &mut legacy.get_or_insert((SimulationDomain { posmin: [DomainBound::Default; 3], posmax: [DomainBound::Default; 3] }, c)).0;
-                        d(dom);
+                    if let Some(l) = p.read_one(cx, c)? {
+                        let dom = &mut legacy.get_or_insert((SimulationDomain::DEFAULT, c)).0;
+                        let side = if l.max { &mut dom.posmax } else { &mut dom.posmin };
+                        side[l.axis] = l.bound;
                     }
                 }
                 "simulationdomain" => {
@@ -166,7 +177,7 @@ impl Parameters {
         }
         if let Some((dom, at)) = legacy {
             // JSph::LoadConfigParameters: the old keys and <simulationdomain> exclude each other.
-            if let Some(s) = sim.filter(|_| p.domain.is_some_and(|d| d != SimulationDomain { posmin: [DomainBound::Default; 3], posmax: [DomainBound::Default; 3] })) {
+            if let Some(s) = sim.filter(|_| p.domain.is_some_and(|d| d != SimulationDomain::DEFAULT)) {
                 return Err(cx.err(s, format!("<simulationdomain> together with the deprecated domain parameter at line {} is not allowed (DualSPHysics refuses it too)", at.pos.line)));
             }
             cx.warn(at, "IncZ and DomainFixed* are deprecated; rsph reads them as DualSPHysics v5.4 does (use <simulationdomain>)");
@@ -176,8 +187,8 @@ impl Parameters {
         Ok(p)
     }
 
-    /// A deprecated domain key comes back as its edit of the domain, applied once every key is read.
-    fn read_one(&mut self, cx: &mut Ctx, c: &Element) -> Result<Option<DomainEdit>, CaseError> {
+    /// A deprecated domain key comes back as the limit it sets, applied once every key is read.
+    fn read_one(&mut self, cx: &mut Ctx, c: &Element) -> Result<Option<LegacyLimit>, CaseError> {
         if !cx.active(c)? {
             return Ok(None);
         }
@@ -288,17 +299,14 @@ impl Parameters {
                 let v = num(cx)? as f32;
                 if v != 0.0 {
                     let pct = f64::from(v) * 100.0;
-                    return Ok(Some(Box::new(move |d: &mut SimulationDomain| d.posmax[2] = DomainBound::DefaultPlusPercent(pct))));
+                    return Ok(Some(LegacyLimit { max: true, axis: 2, bound: DomainBound::DefaultPlusPercent(pct) }));
                 }
             }
             "domainfixedxmin" | "domainfixedxmax" | "domainfixedymin" | "domainfixedymax" | "domainfixedzmin" | "domainfixedzmax" => {
                 let v = num(cx)?;
                 let k = (key.as_bytes()[11].to_ascii_lowercase() - b'x') as usize;
                 let max = key.to_ascii_lowercase().ends_with("max");
-                return Ok(Some(Box::new(move |d: &mut SimulationDomain| {
-                    let side = if max { &mut d.posmax } else { &mut d.posmin };
-                    side[k] = DomainBound::Fixed(v);
-                })));
+                return Ok(Some(LegacyLimit { max, axis: k, bound: DomainBound::Fixed(v) }));
             }
             // DualSPHysics 4.0 LiquidGas: 1 single-phase, 2 liquid–gas with per-material
             // <properties>, which rsph does not model.
