@@ -52,9 +52,13 @@ fn expected(obj: u32, p0: [f64; 3], t: f64) -> [f64; 3] {
 /// Moving blocks of the case: (first id, count, mkbound).
 const MOVING: [(u32, u32, u32); 3] = [(201, 90, 10), (291, 90, 11), (381, 25, 12)];
 
-fn initial_positions() -> HashMap<u32, [f64; 3]> {
-    let pd = PartData::read(data().join("CaseMotion2D.bi4")).expect("case particles");
+/// Each particle's position by Idp.
+fn positions_by_id(pd: &PartData) -> HashMap<u32, [f64; 3]> {
     pd.idp.iter().zip(&pd.pos).map(|(&i, &p)| (i, p)).collect()
+}
+
+fn initial_positions() -> HashMap<u32, [f64; 3]> {
+    positions_by_id(&PartData::read(data().join("CaseMotion2D.bi4")).expect("case particles"))
 }
 
 /// Largest distance of a Part's moving particles from the closed form at the Part's time.
@@ -183,7 +187,7 @@ fn file_driven_rotations_match_dualsphysics() {
     for k in [5, 10] {
         let ours = PartData::read(out.join(format!("data/Part_{k:04}.bi4"))).expect("our Part");
         let ds = PartData::read(d.join(format!("dsph54/data/Part_{k:04}.bi4"))).expect("DualSPHysics Part");
-        let at: HashMap<u32, [f64; 3]> = ds.idp.iter().zip(&ds.pos).map(|(&i, &p)| (i, p)).collect();
+        let at = positions_by_id(&ds);
         let mut worst: f64 = 0.0;
         let mut n = 0;
         for (&id, p) in ours.idp.iter().zip(&ours.pos) {
