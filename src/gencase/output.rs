@@ -133,10 +133,12 @@ pub fn case_xml(case: &Case, g: &Generated) -> String {
         }
     };
     let exec = &mut root.children[exec_pos];
-    exec.children.retain(|c| c.name != "particles" && c.name != "constants" && c.name != "motion");
+    exec.children.retain(|c| c.name != "particles" && c.name != "constants");
     exec.children.push(particles_element(&g.particles, case));
     exec.children.push(constants_element(&g.constants));
+    // Only a casedef motion replaces the execution one (a file may carry the latter alone).
     if let Some(m) = execution_motion(&case.doc.root, &g.particles) {
+        exec.children.retain(|c| c.name != "motion");
         exec.children.push(m);
     }
     let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n");
