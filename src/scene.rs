@@ -143,6 +143,14 @@ pub struct MultiPhase {
     pub relaxation_dt: f64,
 }
 
+impl MultiPhase {
+    /// The published law with the SPH gradient and Morris' term takes the plastic part of the
+    /// stress as a divergence (`solver::multiphase::particle_eta` says why).
+    pub fn splits_plastic_stress(&self) -> bool {
+        self.law == HbpLaw::Published && self.grad == VelGrad::Sph && self.visco == NnVisco::Morris
+    }
+}
+
 /// Command-line overrides (`-tmax:`, `-cfl:`, ...). `None` keeps the case's value.
 #[derive(Debug, Clone, Default)]
 pub struct Overrides {
@@ -577,7 +585,12 @@ impl fmt::Display for Scene {
         if let Some(m) = &self.multiphase {
             writeln!(f, "Rheology=\"NN-MultiPhase\" (DualSPHysics 5.0-NNewtonian)")?;
             writeln!(f, "  VelocityGradient=\"{}\"", if m.grad == VelGrad::Fda { "FDA approach" } else { "SPH approach" })?;
-            writeln!(f, "  ViscoTreatment=\"{}\"", if m.visco == NnVisco::Morris { "Laminar (Morris) with effective viscosity" } else { "Constitutive equation" })?;
+            let visco = match m.visco {
+                NnVisco::Morris if m.splits_plastic_stress() => "Laminar (Morris) with the power-law part, divergence of the plastic stress",
+                NnVisco::Morris => "Laminar (Morris) with effective viscosity",
+                NnVisco::ConstEq => "Constitutive equation",
+            };
+            writeln!(f, "  ViscoTreatment=\"{visco}\"")?;
             writeln!(f, "  HbpLaw=\"{}\"", if m.law == HbpLaw::DualSphysics { "DualSPHysics 5.0-NNewtonian" } else { "published Papanastasiou, shear rate sqrt(2D:D)" })?;
             writeln!(f, "  RelaxationDt={}", m.relaxation_dt)?;
             for (k, ph) in m.phases.iter().enumerate() {

@@ -273,13 +273,11 @@ fn bingham_run(text: &str, dp: f64, tau_y: f64, m: f64, law: HbpLaw, ov: Overrid
 
 /// Single-phase Bingham channels with the SPH gradient and m = 100: each run must follow the
 /// steady solution of the regularised law it solves within 5% (RMS over the dp bins and plug
-/// velocity, relative to the plug velocity). The exception is the published law at
-/// τ_y/ρ = 0.04, whose sheared layer (0.1 m) is 4 dp thick: there the sharper law (m in effect
-/// twice DualSPHysics') is resolution-limited at dp = 0.025 and held to 12% here; at dp/2 it
-/// is within 5% ([`bingham_published_tau004_at_half_dp`]). The errors against ideal Bingham
-/// are printed: at m = 100 the regularised plug creeps (0.04: the law's own steady plug is 89%
-/// faster than ideal Bingham's, whatever the solver), which [`bingham_published_matches_ideal`]
-/// avoids with a larger m.
+/// velocity, relative to the plug velocity), the published law at τ_y/ρ = 0.04 too, whose
+/// sheared layer (0.1 m) is 4 dp thick. The errors against ideal Bingham are printed: at
+/// m = 100 the regularised plug creeps (0.04: the law's own steady plug is 89% faster than
+/// ideal Bingham's, whatever the solver), which [`bingham_published_matches_ideal`] avoids with
+/// a larger m.
 #[test]
 #[ignore = "four Bingham channels (about 15 minutes)"]
 fn bingham_plug_flow_sph_gradient_both_laws() {
@@ -287,30 +285,31 @@ fn bingham_plug_flow_sph_gradient_both_laws() {
     for (tau_y, tmax) in [(0.02, 5.0), (0.04, 3.0)] {
         for law in [HbpLaw::DualSphysics, HbpLaw::Published] {
             let e = bingham_run(&text, DP, tau_y, 100.0, law, Overrides::default(), tmax);
-            let tol = if law == HbpLaw::Published && tau_y == 0.04 { 0.12 } else { 0.05 };
-            assert!(e[1].0 < tol && e[1].1.abs() < tol, "tau_y {tau_y} {law:?}: against the solved law {:?}", e[1]);
+            assert!(e[1].0 < 0.05 && e[1].1.abs() < 0.05, "tau_y {tau_y} {law:?}: against the solved law {:?}", e[1]);
         }
     }
 }
 
 /// The published law at τ_y/ρ = 0.04, m = 100, at dp = 0.0125 (the sheared layers 8 dp thick):
-/// within 5% of the steady solution of the law (RMS and plug), and closer than at dp = 0.025.
+/// within 5% of the steady solution of the law (RMS and plug) at this resolution as well.
 #[test]
-#[ignore = "a Bingham channel at dp 0.0125 (about 25 minutes on 2 threads) and one at 0.025"]
+#[ignore = "a Bingham channel at dp 0.0125 (about 25 minutes on 2 threads)"]
 fn bingham_published_tau004_at_half_dp() {
     let Some(text) = case_text() else { return };
-    let coarse = bingham_run(&text, DP, 0.04, 100.0, HbpLaw::Published, Overrides::default(), 2.5);
     let fine = bingham_run(&text, DP / 2.0, 0.04, 100.0, HbpLaw::Published, Overrides::default(), 2.5);
-    println!(
-        "published law, tau_y/rho 0.04, against the solved law: dp {DP} RMS {:.2}% plug {:+.2}%, dp {} RMS {:.2}% plug {:+.2}%",
-        100.0 * coarse[1].0,
-        100.0 * coarse[1].1,
-        DP / 2.0,
-        100.0 * fine[1].0,
-        100.0 * fine[1].1
-    );
     assert!(fine[1].0 < 0.05 && fine[1].1.abs() < 0.05, "dp/2 against the solved law {:?}", fine[1]);
-    assert!(fine[1].0 < coarse[1].0, "no better at dp/2");
+}
+
+/// A sharp law on a coarse lattice: the published law with m = 3000 at τ_y/ρ = 0.04 and
+/// dp = 0.025 (the sheared layers 4 dp thick, η a thousandfold larger in the plug than in them)
+/// within 5% of the law's own steady solution. Morris' term with the whole η was 21% RMS / −17%
+/// plug off here (the plastic part taken from the smoothed γ̇; see `particle_eta`).
+#[test]
+#[ignore = "a Bingham channel with m = 3000 at dp 0.025 (about 6 minutes on one thread)"]
+fn bingham_published_sharp_law_coarse_dp() {
+    let Some(text) = case_text() else { return };
+    let e = bingham_run(&narrowed(&text, 0.1), DP, 0.04, 3000.0, HbpLaw::Published, Overrides::default(), 2.5);
+    assert!(e[1].0 < 0.05 && e[1].1.abs() < 0.05, "against the solved law {:?}", e[1]);
 }
 
 /// The published law with m = 300 (its own regularisation error is 1.5% in the plug at

@@ -286,8 +286,8 @@ fn nn_interact<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     if SPH {
         let hot = &mut fl.hot;
         hot.eta.resize(n, 0.0);
-        hot.tau.resize(if CONSTEQ { n } else { 0 }, [0.0; 6]);
-        let m = multiphase::particle_eta::<CONSTEQ>(nc, grad, &hot.phase, &mut hot.eta, &mut hot.tau);
+        hot.tau.resize(if CONSTEQ || nc.split { n } else { 0 }, [0.0; 6]);
+        let m = multiphase::particle_eta::<CONSTEQ>(nc, grad, &hot.phase, &mut hot.eta, &mut hot.tau, nc.split);
         c.eta_max = c.eta_max.max(m);
         if !gh.fluid.hot.is_empty() {
             gh.fluid.refresh_eta_tau(&fl.hot);
@@ -335,7 +335,7 @@ fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: 
     let out = Pass1Out { ace: &mut ace, ar: &mut ar, shift: &mut sh, grad: &mut grad };
     multiphase::pass1::<D3, true, false, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out);
     let mut eta = vec![0.0f32; n];
-    multiphase::particle_eta::<false>(nc, &grad, &fl.hot.phase, &mut eta, &mut []);
+    multiphase::particle_eta::<false>(nc, &grad, &fl.hot.phase, &mut eta, &mut [], false);
     let gd: Vec<f32> = grad.iter().map(|g| velgrad::shear_rate(&velgrad::sph_strain(g))).collect();
     let stress: Vec<f32> = (0..n).map(|i| fl.rho[i] * eta[i] * gd[i]).collect();
     [eta, gd, stress]
@@ -513,6 +513,7 @@ impl Solver {
                 },
                 shift: scene.shifting.mode,
                 published: m.law == HbpLaw::Published,
+                split: m.splits_plastic_stress(),
             };
             Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::new(ph.b, ph.rho0, ph.gamma)).collect(), grad: Vec::new() }
         });

@@ -9,7 +9,9 @@
 //! - SPH path (three passes): pass 1 also sums the SPH velocity gradient; then η_a (and
 //!   τ_a = 2η_aD_a) per particle with its own phase; pass 2 adds Morris' term with η_a+η_b
 //!   (J.P. Morris, P.J. Fox, Y. Zhu, "Modeling low Reynolds number incompressible flows using
-//!   SPH", J. Comput. Phys. 136 (1997) 214–226) or the divergence of τ_a+τ_b.
+//!   SPH", J. Comput. Phys. 136 (1997) 214–226) or the divergence of τ_a+τ_b; with the
+//!   published law and Morris' term, Morris' term for the power-law part and the divergence
+//!   for the plastic part (rsph's own; see [`particle_eta`]).
 //!
 //! Boundary neighbours: mass MassBound, the particle's own phase, no-slip v_ab = 2v_a in the
 //! viscous term, and on the SPH path η_b = η_a, τ_b = τ_a — all as DualSPHysics codes them.
@@ -92,6 +94,10 @@ pub struct NnConsts {
     pub shift: ShiftMode,
     /// The published law with γ̇ = sqrt(2 D:D) instead of DualSPHysics' form.
     pub published: bool,
+    /// SPH path, published law, Morris' term: the viscous stress split in two (see
+    /// [`particle_eta`]); pass 2 takes Morris' term with the power-law part only and the
+    /// divergence of the plastic stress.
+    pub split: bool,
 }
 
 impl NnConsts {
@@ -126,7 +132,7 @@ struct Me {
 
 impl Me {
     #[inline(always)]
-    fn load<const D3: bool, K: Kernel>(fl: &Hot, i: usize, pass2: bool, consteq: bool) -> Me {
+    fn load<const D3: bool, K: Kernel>(fl: &Hot, i: usize, pass2: bool, consteq: bool, split: bool) -> Me {
         Me {
             x: fl.x[i],
             y: if D3 { fl.y[i] } else { 0.0 },
@@ -138,7 +144,7 @@ impl Me {
             tens: if K::TENSILE { fl.tens[i] } else { 0.0 },
             phase: fl.phase[i],
             eta: if pass2 && !consteq { fl.eta[i] } else { 0.0 },
-            tau: if pass2 && consteq {
+            tau: if pass2 && (consteq || split) {
                 fl.tau[i]
             } else {
                 [0.0; 6]
@@ -298,7 +304,7 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
             let mut near = Near::new();
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
-                let me = Me::load::<D3, K>(fl, i, false, CONSTEQ);
+                let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, false);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
                 let v = Pass1Pair::<D3, SPH, CONSTEQ, K> {
@@ -344,17 +350,33 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
 
 /// SPH path, between the passes: D_a from the gradient sums, η_a with the particle's own
 /// phase, and τ_a = 2η_aD_a (`CONSTEQ`). Writes `eta` (and `tau`); returns max η.
+///
+/// `split` (the published law with Morris' term): `eta` gets the power-law part Kγ̇^(n−1)
+/// and `tau` the plastic stress τ_p = 2·τ_y(1 − e^(−mγ̇))/γ̇·D, whose divergence pass 2 adds.
+/// Why: where τ_y is most of the stress (near the yield surface, and everywhere in a thin
+/// sheared layer) the shear rate follows from the small excess τ − τ_y, so η = τ_y/γ̇ + K
+/// taken from the kernel-smoothed γ̇ but applied by Morris' term to the pair's own velocity
+/// difference gives a stress off by τ_y times their mismatch. As a stress, the plastic part
+/// is τ_y·D/|D| once yielded, independent of how γ̇ is smoothed. The Newtonian-like part stays
+/// with Morris' term, which keeps the no-slip wall and the coupling between neighbouring
+/// particles that the divergence form alone lacks (ViscoTreatment 3 lets a plug drift). The
+/// same split of a Newtonian part (Morris) from an extra stress (divergence) is the usual
+/// SPH treatment of viscoelastic fluids, e.g. M. Ellero, R.I. Tanner, "SPH simulations of
+/// transient viscoelastic flows at low Reynolds number", J. Non-Newtonian Fluid Mech. 132
+/// (2005) 61–72. The returned maximum is of the whole η (it sets the viscous time step).
 pub fn particle_eta<const CONSTEQ: bool>(
     nc: &NnConsts,
     grad: &[Sym],
     phase: &[u8],
     eta: &mut [f32],
     tau: &mut [Sym],
+    split: bool,
 ) -> f32 {
+    let stress = CONSTEQ || split;
     assert!(
-        grad.len() == eta.len() && phase.len() == eta.len() && (!CONSTEQ || tau.len() == eta.len())
+        grad.len() == eta.len() && phase.len() == eta.len() && (!stress || tau.len() == eta.len())
     );
-    let tau_c: Vec<&mut [Sym]> = if CONSTEQ {
+    let tau_c: Vec<&mut [Sym]> = if stress {
         tau.chunks_mut(CHUNK).collect()
     } else {
         (0..eta.len().div_ceil(CHUNK))
@@ -370,6 +392,13 @@ pub fn particle_eta<const CONSTEQ: bool>(
                 let i = ci * CHUNK + q;
                 let d = velgrad::sph_strain(&grad[i]);
                 let ph = &nc.phases[phase[i] as usize].hbp;
+                if split && !CONSTEQ {
+                    let (plastic, power) = ph.published_parts(velgrad::shear_rate(&d));
+                    e_c[q] = power;
+                    t_c[q] = d.map(|x| 2.0 * plastic * x);
+                    m = m.max(plastic + power);
+                    continue;
+                }
                 let e = nc.eta(&d, ph, ph, false);
                 e_c[q] = e;
                 if CONSTEQ {
@@ -382,8 +411,8 @@ pub fn particle_eta<const CONSTEQ: bool>(
         .reduce(|| 0.0, f32::max)
 }
 
-/// SPH path, pass 2: adds the viscous acceleration (Morris with η_a+η_b, or the divergence of
-/// τ_a+τ_b) to `ace`. Reads `eta`/`tau` of the hot copies (ghosts refreshed).
+/// SPH path, pass 2: adds the viscous acceleration (Morris with η_a+η_b, the divergence of
+/// τ_a+τ_b, or with `split` both) to `ace`. Reads `eta`/`tau` of the hot copies (ghosts refreshed).
 #[allow(clippy::too_many_arguments)]
 pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
     k: &K,
@@ -403,7 +432,7 @@ pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
             let mut near = Near::new();
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
-                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ);
+                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, nc.split);
                 let mut acc = Acc::default();
                 let v = Pass2Pair::<D3, CONSTEQ, K> { k, nc, me };
                 neighbours::<D3, _>(
@@ -553,7 +582,7 @@ impl<const D3: bool, const CONSTEQ: bool, K: Kernel> Visit for Pass2Pair<'_, D3,
         let fac = k.fac(rr2);
         let fr = [fac * dx, fac * dy, fac * dz];
         let irho_b = g.irho[j];
-        if CONSTEQ {
+        if CONSTEQ || nc.split {
             let tb = if bound { me.tau } else { g.tau[j] };
             let ts: Sym = std::array::from_fn(|c| me.tau[c] + tb[c]);
             let t = tau_dot(&ts, fr);
@@ -561,7 +590,8 @@ impl<const D3: bool, const CONSTEQ: bool, K: Kernel> Visit for Pass2Pair<'_, D3,
             acc.ace[0] += c * t[0];
             acc.ace[1] += c * t[1];
             acc.ace[2] += c * t[2];
-        } else {
+        }
+        if !CONSTEQ {
             let dvv = if bound {
                 [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
             } else {

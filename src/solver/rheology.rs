@@ -189,12 +189,19 @@ impl Hbp32 {
     /// The published law at shear rate `gd` = sqrt(2 D:D) (floored as in [`eta_published`]).
     #[inline(always)]
     pub fn eta_published(&self, gd: f32) -> f32 {
+        let (plastic, power) = self.published_parts(gd);
+        plastic + power
+    }
+
+    /// The published law's two terms at shear rate `gd`: the plastic τ_y(1 − e^(−mγ̇))/γ̇ and
+    /// the power-law Kγ̇^(n−1).
+    #[inline(always)]
+    pub fn published_parts(&self, gd: f32) -> (f32, f32) {
         if self.newtonian {
-            return self.k;
+            return (0.0, self.k);
         }
         let g = gd.max(GAMMA_DOT_FLOOR as f32);
-        let yield_term = self.tau_y * -(-self.m * g).exp_m1() / g;
-        yield_term + self.power_law(g)
+        (self.tau_y * -(-self.m * g).exp_m1() / g, self.power_law(g))
     }
 }
 
