@@ -344,11 +344,10 @@ fn narrowed(text: &str, len: f64) -> String {
 /// steady plug is within 5% of the ideal one (2.95% at m = 3000, from [`steady_layers`]); the
 /// plug viscosity m·τ_y then sets dt near 1.6e-6 s, so the channel is 0.1 m long (8 particles
 /// per row, 846 in all) and dp = 0.0125 (the sheared layers 8 dp thick). Not met yet: measured
-/// RMS 10.2% and plug +11.8% against ideal Bingham (8.0% / +8.6% against the law's own steady
-/// solution, which the same law at m = 100 and this dp follows within 1.7%: the sharp m = 3000
-/// law is resolution-limited here).
+/// RMS 6.4% and plug +7.8% against ideal Bingham (4.3% / +4.7% against the law's own steady
+/// solution, on top of the law's own 3% plug error).
 #[test]
-#[ignore = "a Bingham channel with m = 3000, 1.9 million steps (about an hour on one thread); fails: 10.2% RMS, +11.8% plug measured"]
+#[ignore = "a Bingham channel with m = 3000, 1.9 million steps (about 50 minutes on one thread); fails: 6.4% RMS, +7.8% plug measured"]
 fn bingham_published_tau004_matches_ideal() {
     let Some(text) = case_text() else { return };
     let e = bingham_run(&narrowed(&text, 0.1), DP / 2.0, 0.04, 3000.0, HbpLaw::Published, Overrides::default(), 2.5);

@@ -359,11 +359,13 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
 /// difference gives a stress off by τ_y times their mismatch. As a stress, the plastic part
 /// is τ_y·D/|D| once yielded, independent of how γ̇ is smoothed. The Newtonian-like part stays
 /// with Morris' term, which keeps the no-slip wall and the coupling between neighbouring
-/// particles that the divergence form alone lacks (ViscoTreatment 3 lets a plug drift). The
-/// same split of a Newtonian part (Morris) from an extra stress (divergence) is the usual
-/// SPH treatment of viscoelastic fluids, e.g. M. Ellero, R.I. Tanner, "SPH simulations of
-/// transient viscoelastic flows at low Reynolds number", J. Non-Newtonian Fluid Mech. 132
-/// (2005) 61–72. The returned maximum is of the whole η (it sets the viscous time step).
+/// particles that the divergence form alone lacks (with the whole stress as a divergence,
+/// ViscoTreatment 3, the plug of a Bingham channel kept accelerating in a trial run).
+/// Splitting a Newtonian part (Morris) from an extra stress (divergence) is how SPH models of
+/// viscoelastic fluids treat solvent and polymer, e.g. M. Ellero, R.I. Tanner, "SPH
+/// simulations of transient viscoelastic flows at low Reynolds number", J. Non-Newtonian
+/// Fluid Mech. 132 (2005) 61–72. The returned maximum is of the whole η (it sets the viscous
+/// time step).
 pub fn particle_eta<const CONSTEQ: bool>(
     nc: &NnConsts,
     grad: &[Sym],

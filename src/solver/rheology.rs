@@ -305,6 +305,23 @@ mod tests {
         println!("f32 effective viscosity: worst relative difference to f64 {worst:.2e}");
     }
 
+    /// The split the multiphase solver uses: the plastic part's stress η_p·γ̇ = τ_y(1 − e^(−mγ̇))
+    /// rises to τ_y and never beyond; the power-law part is the rest of the published η.
+    #[test]
+    fn published_parts_bound_the_plastic_stress() {
+        let p = hbp(0.1, 0.04, 3000.0, 0.7);
+        let q = Hbp32::new(&p);
+        let mut last = 0.0f32;
+        for g in sweep() {
+            let (plastic, power) = q.published_parts(g as f32);
+            let stress = plastic * g as f32;
+            assert!(stress >= last * (1.0 - 1e-6) && stress <= q.tau_y * (1.0 + 1e-6), "gd={g}: plastic stress {stress}");
+            last = stress;
+            assert!(rel((plastic + power) as f64, eta_published(g, &p)) < 2e-5 && rel(power as f64, p.k * g.powf(p.n - 1.0)) < 2e-5);
+        }
+        assert!(last > 0.999 * q.tau_y, "saturates at tau_y: {last}");
+    }
+
     #[test]
     fn equivalent_parameters_reproduce_published_on_sph_path() {
         for n in [0.5, 1.0, 1.6] {
