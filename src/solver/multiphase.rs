@@ -132,7 +132,8 @@ struct Me {
 
 impl Me {
     #[inline(always)]
-    fn load<const D3: bool, K: Kernel>(fl: &Hot, i: usize, pass2: bool, consteq: bool, split: bool) -> Me {
+    /// `stress`: pass 2 takes a divergence of τ (ViscoTreatment 3, or the split plastic part).
+    fn load<const D3: bool, K: Kernel>(fl: &Hot, i: usize, pass2: bool, consteq: bool, stress: bool) -> Me {
         Me {
             x: fl.x[i],
             y: if D3 { fl.y[i] } else { 0.0 },
@@ -144,7 +145,7 @@ impl Me {
             tens: if K::TENSILE { fl.tens[i] } else { 0.0 },
             phase: fl.phase[i],
             eta: if pass2 && !consteq { fl.eta[i] } else { 0.0 },
-            tau: if pass2 && (consteq || split) {
+            tau: if pass2 && stress {
                 fl.tau[i]
             } else {
                 [0.0; 6]
@@ -304,7 +305,7 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
             let mut near = Near::new();
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
-                let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, false);
+                let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, CONSTEQ);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
                 let v = Pass1Pair::<D3, SPH, CONSTEQ, K> {
@@ -434,7 +435,7 @@ pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
             let mut near = Near::new();
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
-                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, nc.split);
+                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, CONSTEQ || nc.split);
                 let mut acc = Acc::default();
                 let v = Pass2Pair::<D3, CONSTEQ, K> { k, nc, me };
                 neighbours::<D3, _>(
