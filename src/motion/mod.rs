@@ -545,26 +545,26 @@ fn apply(a: &mut Active, m: &MovDef, points: &mut [[DVec3; 2]], centers: &mut [D
             circle(ampl * a.phaseuni.sin() - s0, *axis, *center, pos);
         }
         Kind::RectFile { times, pos: p } => {
-            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let tf = file_time(a, times, t, tt);
             let new = datafile::interp(times, p, tf);
             pos.translate(new - a.last_pos);
             a.last_pos = new;
         }
         Kind::RotFile { times, ang, axis } => {
-            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let tf = file_time(a, times, t, tt);
             let new = datafile::interp(times, ang, tf);
             let [p1, p2] = points[*axis];
             pos.transform(&matrix_rot(new - a.last_ang, p1, p2));
             a.last_ang = new;
         }
         Kind::RotAdvFile { times, ang, center, axes, intrinsic } => {
-            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let tf = file_time(a, times, t, tt);
             let new = datafile::interp(times, ang, tf);
             pos.replace(rotate_xyz(a.last_angs, new, *center, *axes, *intrinsic));
             a.last_angs = new;
         }
         Kind::PathFile { times, pos: p, ang, center, movecenter, axes, intrinsic } => {
-            let tf = (t - a.start).max(0.0) + times[0] + tt;
+            let tf = file_time(a, times, t, tt);
             let newpos = datafile::interp(times, p, tf);
             let d = newpos - a.last_pos;
             let new = datafile::interp(times, ang, tf);
@@ -578,6 +578,20 @@ fn apply(a: &mut Active, m: &MovDef, points: &mut [[DVec3; 2]], centers: &mut [D
         }
     }
     true
+}
+
+/// The file time a data-file movement reads at the end of `tt` seconds of it in the step
+/// starting at `t`: (t − start) + tt past the file's first time (JMotionObj::ProcesTime).
+fn file_time(a: &Active, times: &[f64], t: f64, tt: f64) -> f64 {
+    (t - a.start).max(0.0) + times[0] + tt
+}
+
+/// Angles read from a data file in radians become degrees (JMotionDataRotAxis::LoadFileAng,
+/// JMotionDataRotEuler::LoadFile3Ang, JMotionDataPath::LoadPathFile; positions stay metres).
+fn file_degrees<T: std::ops::MulAssign<f64>>(radians: bool, ang: &mut [T]) {
+    if radians {
+        ang.iter_mut().for_each(|a| *a *= TODEG);
+    }
 }
 
 /// Parsed movement → kinematic definition, converting units as JMotion::MovAdd* do and
@@ -619,28 +633,19 @@ fn convert(k: &MovKind, radians: bool, points: &mut Vec<[DVec3; 2]>, centers: &m
         }
         MovKind::RotFile { file, p1, p2 } => {
             let (times, mut ang) = datafile::read_angles(&datafile::resolve(dir, file))?;
-            // JMotionDataRotAxis::LoadFileAng: radians in the file become degrees.
-            if radians {
-                ang.iter_mut().for_each(|a| *a *= TODEG);
-            }
+            file_degrees(radians, &mut ang);
             Kind::RotFile { times, ang, axis: axis(*p1, *p2) }
         }
         MovKind::RotAdvFile { file, fields, fieldtime, fieldang, center, intrinsic, axes } => {
             let (times, mut g) = datafile::read_triples(&datafile::resolve(dir, file), *fields, *fieldtime, &[*fieldang])?;
             let mut ang = g.remove(0);
-            // JMotionDataRotEuler::LoadFile3Ang: radians in the file become degrees.
-            if radians {
-                ang.iter_mut().for_each(|a| *a *= TODEG);
-            }
+            file_degrees(radians, &mut ang);
             Kind::RotAdvFile { times, ang, center: *center, axes: *axes, intrinsic: *intrinsic }
         }
         MovKind::PathFile { file, fields, fieldtime, fieldpos, fieldang, center, movecenter, intrinsic, axes } => {
             let (times, mut g) = datafile::read_triples(&datafile::resolve(dir, file), *fields, *fieldtime, &[*fieldpos, *fieldang])?;
             let (pos, mut ang) = (g.remove(0), g.remove(0));
-            // JMotionDataPath::LoadPathFile: radians become degrees (positions stay metres).
-            if radians {
-                ang.iter_mut().for_each(|a| *a *= TODEG);
-            }
+            file_degrees(radians, &mut ang);
             centers.push(*center);
             Kind::PathFile { times, pos, ang, center: centers.len() - 1, movecenter: *movecenter, axes: *axes, intrinsic: *intrinsic }
         }
