@@ -29,6 +29,17 @@ pub fn rsph_cli(args: &[&str]) -> i32 {
     rsph::cli::main_with(v).unwrap_or_else(|e| panic!("rsph {args:?} failed: {e:#}"))
 }
 
+/// `rsph compare` of the run folder `out` against the reference run `reference` (Parts paired
+/// by number, particles by Idp), with the largest difference allowed per variable: prints the
+/// report and fails unless `parts` Part files were paired and every tolerance holds.
+pub fn assert_matches_reference(out: &Path, reference: &Path, tols: &[(&str, f64)], parts: usize) {
+    let tols: Vec<(String, f64)> = tols.iter().map(|(v, t)| (v.to_string(), *t)).collect();
+    let rep = rsph::post::compare::compare(out, reference, &tols).expect("compare");
+    print!("{}", rep.text());
+    assert_eq!(rep.parts_compared, parts, "Part files paired with {}", reference.display());
+    assert!(rep.ok(), "rsph left {} beyond the tolerances", reference.display());
+}
+
 /// `(kind, mk, count)` blocks of a GenCase output xml's `<execution><particles>`.
 pub fn gencase_blocks(xml: &Path) -> anyhow::Result<Vec<(String, u16, u64)>> {
     let case = rsph::case::Case::load(xml)?;

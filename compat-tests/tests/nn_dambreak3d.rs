@@ -18,11 +18,8 @@ fn check(grad: u32, reference: &str) {
     let out = dir.join("out");
     assert_eq!(compat_tests::rsph_cli(&["run", def.to_str().unwrap(), out.to_str().unwrap(), "-tmax:0.02", "-tout:0.02", "-ompthreads:2"]), 0);
     // 97 steps of a dam break from rest: the two solvers differ by float summation order only.
-    let tols: Vec<(String, f64)> = [("pos", 1e-6), ("vel", 2e-4), ("rhop", 5e-3), ("np", 0.0)].iter().map(|(v, t)| (v.to_string(), *t)).collect();
-    let rep = rsph::post::compare::compare(&out, &data.join(reference), &tols).expect("compare");
-    print!("{}", rep.text());
-    assert_eq!(rep.parts_compared, 1, "Part 1 (t = 0.0202 s) of both runs");
-    assert!(rep.ok(), "rsph left DualSPHysics v5.0-NNewtonian beyond the tolerances");
+    // Part 1 (t = 0.0202 s) of both runs.
+    compat_tests::assert_matches_reference(&out, &data.join(reference), &[("pos", 1e-6), ("vel", 2e-4), ("rhop", 5e-3), ("np", 0.0)], 1);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -15,12 +15,8 @@ fn check(tmax: f64, tols: &[(&str, f64)]) {
     let tm = format!("-tmax:{tmax}");
     assert_eq!(compat_tests::rsph_cli(&["run", case.to_str().unwrap(), out.to_str().unwrap(), &tm, "-tout:0.1", "-ompthreads:2"]), 0);
     let reference = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/nn_sloshing/dsph50nn");
-    let tols: Vec<(String, f64)> = tols.iter().map(|(v, t)| (v.to_string(), *t)).collect();
-    let rep = rsph::post::compare::compare(&out, &reference, &tols).expect("compare");
-    print!("{}", rep.text());
-    let want = if tmax >= 1.0 { 2 } else { 1 };
-    assert_eq!(rep.parts_compared, want, "Parts 5 (and 10) of both runs");
-    assert!(rep.ok(), "rsph left DualSPHysics v5.0-NNewtonian beyond the tolerances");
+    // Parts 5 (and 10) of both runs.
+    compat_tests::assert_matches_reference(&out, &reference, tols, if tmax >= 1.0 { 2 } else { 1 });
     let _ = std::fs::remove_dir_all(&out);
 }
 
