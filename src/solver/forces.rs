@@ -9,7 +9,8 @@
 
 use rayon::prelude::*;
 
-use super::cells::Grid;
+use super::batch::{lane_max, lane_sum, Batch, BATCH};
+use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
 use super::kernel::Kernel;
 use super::periodic::Ghosts;
@@ -185,87 +186,165 @@ impl Near {
     }
 }
 
-/// Sums over neighbours lo..hi of group `g` (`BOUND`: the boundary group): the distance
-/// pre-pass per block of candidates, then the physics on the real neighbours, in index order.
+/// Per-slot results of one batch's physics loop (summed in lanes after it), and the
+/// neighbours' SPS stresses gathered for it.
+struct Contrib {
+    ace: [[f32; BATCH]; 3],
+    ar: [f32; BATCH],
+    delta: [f32; BATCH],
+    visc: [f32; BATCH],
+    sh: [[f32; BATCH]; 4],
+    grad: [[f32; BATCH]; 6],
+    tau: [[f32; BATCH]; 6],
+}
+
+/// One chunk's scratch: the neighbour batch and its per-slot results.
+struct Work {
+    b: Batch,
+    c: Contrib,
+}
+
+impl Work {
+    fn new() -> Box<Work> {
+        let z = [0.0f32; BATCH];
+        Box::new(Work { b: Batch::new(), c: Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] } })
+    }
+}
+
+/// Sums of particle `me` over its neighbours in group `g` (`BOUND`: the boundary group) in
+/// the cell spans `sp`: the distance pre-pass per block of candidates into the batch, and the
+/// physics each time the batch fills and at the end.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn pairs<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: ShiftTerm>(
+fn group<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: ShiftTerm>(
     t: &Terms<K, V, D, S>,
     pc: &PairConsts,
     me: &Me,
     g: &Hot,
-    lo: usize,
-    hi: usize,
-    near: &mut Near,
+    sp: &Spans,
+    begin: &[u32],
+    w: &mut Work,
     acc: &mut Acc,
 ) {
-    let (mass, visco) = if BOUND { (pc.mass_bound, pc.visco_bound) } else { (pc.mass_fluid, pc.visco_fluid) };
-    acc.checked += (hi - lo) as u32;
-    let mut b0 = lo;
-    while b0 < hi {
-        let b1 = (b0 + BLOCK).min(hi);
-        let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
-        near.fill::<D3>(me.x, me.y, me.z, &g.x[b0..b1], ys, &g.z[b0..b1], pc.ks2);
-        // Sub-slices of the block: the gathers below index them with j < b1 - b0.
-        let vxs = &g.vx[b0..b1];
-        let vzs = &g.vz[b0..b1];
-        let vys = if D3 { &g.vy[b0..b1] } else { vxs };
-        let rhos = &g.rho[b0..b1];
-        let irhos = &g.irho[b0..b1];
-        let ps = &g.press[b0..b1];
-        let ts = if K::TENSILE { &g.tens[b0..b1] } else { rhos };
-        let taus: &[Sym] = if V::SPS && !BOUND { &g.tau[b0..b1] } else { &[] };
-        acc.real += near.n as u32;
-        for k in 0..near.n {
-            let j = near.j[k] as usize;
-            let (dx, dz, rr2) = (near.dx[k], near.dz[k], near.rr2[k]);
-            let dy = if D3 { near.dy[k] } else { 0.0 };
-            let fac = t.kernel.fac(rr2);
-            let fr = [fac * dx, fac * dy, fac * dz];
-            let rho_b = rhos[j];
-            let irho_b = irhos[j];
-            let irr = 1.0 / (rr2 + pc.eta2);
-            // Pressure term, symmetric form (P_a+P_b)/(ρ_aρ_b), plus the cubic's tensile term.
-            let mut prs = (me.press + ps[j]) * (me.irho * irho_b);
-            if K::TENSILE {
-                prs += t.kernel.tensil_f(rr2) * (me.tens + ts[j]);
+    sp.for_each(begin, |lo, hi| {
+        acc.checked += (hi - lo) as u32;
+        let mut b0 = lo;
+        while b0 < hi {
+            let b1 = (b0 + BLOCK).min(hi);
+            if w.b.full() {
+                physics::<D3, BOUND, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
             }
-            let p_vpm = -prs * mass;
-            acc.ace[0] += p_vpm * fr[0];
-            if D3 {
-                acc.ace[1] += p_vpm * fr[1];
-            }
-            acc.ace[2] += p_vpm * fr[2];
-            let dv = [me.v[0] - vxs[j], if D3 { me.v[1] - vys[j] } else { 0.0 }, me.v[2] - vzs[j]];
-            // Continuity.
-            acc.ar += mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
-            let drfr = fac * rr2;
-            if D::ACTIVE {
-                if BOUND {
-                    if D::BOUND_SWITCHES_OFF {
-                        acc.ddt_off = true;
-                    }
-                } else {
-                    acc.delta += t.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
-                }
-            }
-            if S::ACTIVE {
-                if BOUND && S::BOUND_CANCELS {
-                    acc.sh_cancel = true;
-                } else {
-                    shifting::add_pair(&mut acc.sh, mass, irho_b, fr, drfr);
-                }
-            }
-            let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
-            acc.visc = acc.visc.max(dot * irr);
-            t.visco.pair(visco, mass, me.rho, rho_b, dot, irr, drfr, fr, dv, &mut acc.ace);
-            if V::SPS {
-                let tau_b = if BOUND { None } else { Some(&taus[j]) };
-                sps::pair::<D3>(mass, irho_b, fr, dv, &me.tau, tau_b, &mut acc.grad, &mut acc.ace);
+            let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
+            w.b.fill::<D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], pc.ks2);
+            b0 = b1;
+        }
+    });
+    physics::<D3, BOUND, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
+}
+
+/// The pair terms of every neighbour in the batch, then its sums into `acc`; empties the
+/// batch. The loop over slots has no branch and no gather (padding slots contribute 0 through
+/// F = 0), so it vectorises.
+#[inline(always)]
+fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: ShiftTerm>(
+    t: &Terms<K, V, D, S>,
+    pc: &PairConsts,
+    me: &Me,
+    g: &Hot,
+    b: &mut Batch,
+    c: &mut Contrib,
+    acc: &mut Acc,
+) {
+    let n = b.n;
+    if n == 0 {
+        return;
+    }
+    acc.real += n as u32;
+    if D::ACTIVE && BOUND && D::BOUND_SWITCHES_OFF {
+        acc.ddt_off = true;
+    }
+    let sh_on = S::ACTIVE && !(BOUND && S::BOUND_CANCELS);
+    if S::ACTIVE && !sh_on {
+        acc.sh_cancel = true;
+    }
+    let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
+    b.gather::<D3>(&g.vx, vys, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, pc.ks2);
+    let np = b.padded().min(BATCH);
+    let sps_b = V::SPS && !BOUND;
+    if sps_b {
+        for k in 0..np {
+            let tb = if k < n { g.tau[b.j[k] as usize] } else { [0.0; 6] };
+            for q in 0..6 {
+                c.tau[q][k] = tb[q];
             }
         }
-        b0 = b1;
     }
+    let bb = &*b;
+    let (mass, visco) = if BOUND { (pc.mass_bound, pc.visco_bound) } else { (pc.mass_fluid, pc.visco_fluid) };
+    for k in 0..np {
+        let (dx, dz, rr2) = (bb.dx[k], bb.dz[k], bb.rr2[k]);
+        let dy = if D3 { bb.dy[k] } else { 0.0 };
+        let fac = if k < n { t.kernel.fac(rr2) } else { 0.0 };
+        let fr = [fac * dx, fac * dy, fac * dz];
+        let (rho_b, irho_b) = (bb.rho[k], bb.irho[k]);
+        let irr = 1.0 / (rr2 + pc.eta2);
+        // Pressure term, symmetric form (P_a+P_b)/(ρ_aρ_b), plus the cubic's tensile term.
+        let mut prs = (me.press + bb.press[k]) * (me.irho * irho_b);
+        if K::TENSILE {
+            prs += t.kernel.tensil_f(rr2) * (me.tens + bb.tens[k]);
+        }
+        let p_vpm = -prs * mass;
+        let mut a = [p_vpm * fr[0], p_vpm * fr[1], p_vpm * fr[2]];
+        let dv = [me.v[0] - bb.vx[k], if D3 { me.v[1] - bb.vy[k] } else { 0.0 }, me.v[2] - bb.vz[k]];
+        // Continuity.
+        c.ar[k] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
+        let drfr = fac * rr2;
+        if D::ACTIVE && !BOUND {
+            c.delta[k] = t.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
+        }
+        if sh_on {
+            let mut sh = [0.0f32; 4];
+            shifting::add_pair(&mut sh, mass, irho_b, fr, drfr);
+            for q in 0..4 {
+                c.sh[q][k] = sh[q];
+            }
+        }
+        let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
+        c.visc[k] = dot * irr;
+        t.visco.pair(visco, mass, me.rho, rho_b, dot, irr, drfr, fr, dv, &mut a);
+        if V::SPS {
+            let tau_b = if BOUND { None } else { Some([c.tau[0][k], c.tau[1][k], c.tau[2][k], c.tau[3][k], c.tau[4][k], c.tau[5][k]]) };
+            let mut gr = [0.0f32; 6];
+            sps::pair::<D3>(mass, irho_b, fr, dv, &me.tau, tau_b.as_ref(), &mut gr, &mut a);
+            for q in 0..6 {
+                c.grad[q][k] = gr[q];
+            }
+        }
+        c.ace[0][k] = a[0];
+        c.ace[1][k] = a[1];
+        c.ace[2][k] = a[2];
+    }
+    acc.ace[0] += lane_sum(&c.ace[0], np);
+    if D3 {
+        acc.ace[1] += lane_sum(&c.ace[1], np);
+    }
+    acc.ace[2] += lane_sum(&c.ace[2], np);
+    acc.ar += lane_sum(&c.ar, np);
+    if D::ACTIVE && !BOUND {
+        acc.delta += lane_sum(&c.delta, np);
+    }
+    acc.visc = acc.visc.max(lane_max(&c.visc, np));
+    if sh_on {
+        for q in 0..4 {
+            acc.sh[q] += lane_sum(&c.sh[q], np);
+        }
+    }
+    if V::SPS {
+        for q in 0..6 {
+            acc.grad[q] += lane_sum(&c.grad[q], np);
+        }
+    }
+    b.n = 0;
 }
 
 /// Interaction of every fluid particle with its fluid and boundary neighbours. Writes the
@@ -301,7 +380,7 @@ pub fn fluid_forces<const D3: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: Shif
         .enumerate()
         .map(|(ci, (((ace_c, ar_c), sh_c), gr_c))| {
             let mut counts = Counts::default();
-            let mut near = Near::new();
+            let mut w = Work::new();
             for k in 0..ace_c.len() {
                 let i = ci * CHUNK + k;
                 let me = Me {
@@ -328,17 +407,17 @@ pub fn fluid_forces<const D3: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: Shif
                     checked: 0,
                 };
                 let sp = grid.spans([me.x, me.y, me.z], support);
-                sp.for_each(fbegin, |lo, hi| pairs::<D3, false, K, V, D, S>(t, pc, &me, fl, lo, hi, &mut near, &mut acc));
+                group::<D3, false, K, V, D, S>(t, pc, &me, fl, &sp, fbegin, &mut w, &mut acc);
                 if !bd.is_empty() {
-                    sp.for_each(bbegin, |lo, hi| pairs::<D3, true, K, V, D, S>(t, pc, &me, bd, lo, hi, &mut near, &mut acc));
+                    group::<D3, true, K, V, D, S>(t, pc, &me, bd, &sp, bbegin, &mut w, &mut acc);
                 }
                 // Periodic copies, after the real particles (empty without periodicity).
                 let (fg, bg) = (&ghosts.fluid, &ghosts.bound);
                 if !fg.hot.is_empty() {
-                    sp.for_each(&fg.begin, |lo, hi| pairs::<D3, false, K, V, D, S>(t, pc, &me, &fg.hot, lo, hi, &mut near, &mut acc));
+                    group::<D3, false, K, V, D, S>(t, pc, &me, &fg.hot, &sp, &fg.begin, &mut w, &mut acc);
                 }
                 if !bg.hot.is_empty() {
-                    sp.for_each(&bg.begin, |lo, hi| pairs::<D3, true, K, V, D, S>(t, pc, &me, &bg.hot, lo, hi, &mut near, &mut acc));
+                    group::<D3, true, K, V, D, S>(t, pc, &me, &bg.hot, &sp, &bg.begin, &mut w, &mut acc);
                 }
                 ace_c[k] = acc.ace;
                 ar_c[k] = acc.ar + if D::ACTIVE && !acc.ddt_off { acc.delta } else { 0.0 };

@@ -9,6 +9,7 @@
 //! relative to the grid origin, so the f32 rounding error of a pair distance is below 2⁻²⁴ of
 //! the domain size and never accumulates.
 
+pub mod batch;
 pub mod cells;
 pub mod dbc;
 pub mod ddt;

@@ -1,0 +1,173 @@
+//! A particle's real neighbours in one group, collected over all its cell spans and gathered
+//! into contiguous arrays, so the pair physics after it is a branch-free map over slots that
+//! the compiler turns into SIMD code, and its sums are taken in fixed-width lanes.
+//!
+//! Why not per span: in 2D a span (a row of three cells) holds about seven real neighbours,
+//! fewer than one vector of eight; collected over the spans there are 20 in 2D and about 90
+//! in 3D. Why lanes: a float sum in one accumulator is a serial chain the compiler may not
+//! reorder; eight accumulators (slot k goes to lane k mod 8), added in a fixed tree at the
+//! end, give the same result whatever the thread count, and vectorise.
+
+use super::forces::{ALMOSTZERO, BLOCK};
+
+/// Slots of one batch. A batch is flushed (its physics run) when a block of candidates
+/// might not fit, so it holds between `BATCH - BLOCK` and `BATCH` neighbours when flushed
+/// early.
+pub const BATCH: usize = 256;
+/// Accumulator lanes of the sums.
+pub const LANES: usize = 8;
+
+/// Real neighbours (absolute index `j` in the group, offset r_ab and r²) and, after
+/// [`Batch::gather`], their fields. Slots n..padded() hold harmless values: zero offset,
+/// r² = `pad_rr2`, unit density, zero velocity and pressure.
+pub struct Batch {
+    pub n: usize,
+    pub j: [u32; BATCH],
+    pub dx: [f32; BATCH],
+    pub dy: [f32; BATCH],
+    pub dz: [f32; BATCH],
+    pub rr2: [f32; BATCH],
+    pub vx: [f32; BATCH],
+    pub vy: [f32; BATCH],
+    pub vz: [f32; BATCH],
+    pub rho: [f32; BATCH],
+    pub irho: [f32; BATCH],
+    pub press: [f32; BATCH],
+    pub tens: [f32; BATCH],
+}
+
+impl Batch {
+    #[inline(always)]
+    pub fn new() -> Batch {
+        let z = [0.0f32; BATCH];
+        Batch { n: 0, j: [0; BATCH], dx: z, dy: z, dz: z, rr2: z, vx: z, vy: z, vz: z, rho: z, irho: z, press: z, tens: z }
+    }
+
+    /// Whether another block of candidates may not fit (then flush first).
+    #[inline(always)]
+    pub fn full(&self) -> bool {
+        self.n + BLOCK > BATCH
+    }
+
+    /// Slots the physics loop runs over: n rounded up to whole lanes.
+    #[inline(always)]
+    pub fn padded(&self) -> usize {
+        self.n.div_ceil(LANES) * LANES
+    }
+
+    /// Distance pre-pass over candidates `base + k` (k < BLOCK) at `xs[k], ys[k], zs[k]`,
+    /// relative to `(x, y, z)`, appending the real ones (inside 2h, not the particle itself).
+    /// Branch-free: every candidate is written to slot `n` and `n` advances only for a real
+    /// neighbour; whether a candidate is inside 2h is close to a coin toss in the sorted order,
+    /// so a branch here would mispredict about once per real neighbour.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+        debug_assert!(!self.full());
+        let m = xs.len().min(BLOCK);
+        let (xs, ys, zs) = (&xs[..m], &ys[..m], &zs[..m]);
+        let mut n = self.n;
+        for k in 0..m {
+            let dx = x - xs[k];
+            let dy = if D3 { y - ys[k] } else { 0.0 };
+            let dz = z - zs[k];
+            let rr2 = dx * dx + dy * dy + dz * dz;
+            // n < BATCH (not full before the block): the mask never changes the index, it
+            // only lets the compiler drop the bounds checks.
+            let s = n & (BATCH - 1);
+            self.j[s] = (base + k) as u32;
+            self.dx[s] = dx;
+            if D3 {
+                self.dy[s] = dy;
+            }
+            self.dz[s] = dz;
+            self.rr2[s] = rr2;
+            n += (rr2 <= ks2 && rr2 >= ALMOSTZERO) as usize;
+        }
+        self.n = n;
+    }
+
+    /// Copies the neighbours' fields into the slots and pads to whole lanes. `tens` is read
+    /// only when not empty (the cubic kernel's tensile term), `vy` only in 3D.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn gather<const D3: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], rho: &[f32], irho: &[f32], press: &[f32], tens: &[f32], pad_rr2: f32) {
+        let tensile = !tens.is_empty();
+        for k in 0..self.n {
+            let j = self.j[k] as usize;
+            self.vx[k] = vx[j];
+            if D3 {
+                self.vy[k] = vy[j];
+            }
+            self.vz[k] = vz[j];
+            self.rho[k] = rho[j];
+            self.irho[k] = irho[j];
+            self.press[k] = press[j];
+            if tensile {
+                self.tens[k] = tens[j];
+            }
+        }
+        for k in self.n..self.padded() {
+            self.j[k] = 0;
+            (self.dx[k], self.dy[k], self.dz[k], self.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
+            (self.vx[k], self.vy[k], self.vz[k]) = (0.0, 0.0, 0.0);
+            (self.rho[k], self.irho[k], self.press[k], self.tens[k]) = (1.0, 1.0, 0.0, 0.0);
+        }
+    }
+}
+
+/// Σ x over slots 0..np (np a multiple of LANES), in lanes added in a fixed tree.
+#[inline(always)]
+pub fn lane_sum(x: &[f32], np: usize) -> f32 {
+    let mut s = [0.0f32; LANES];
+    for c in x[..np].chunks_exact(LANES) {
+        for l in 0..LANES {
+            s[l] += c[l];
+        }
+    }
+    ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))
+}
+
+/// max(x) over slots 0..np (np a multiple of LANES), and 0.
+#[inline(always)]
+pub fn lane_max(x: &[f32], np: usize) -> f32 {
+    let mut s = [0.0f32; LANES];
+    for c in x[..np].chunks_exact(LANES) {
+        for l in 0..LANES {
+            s[l] = s[l].max(c[l]);
+        }
+    }
+    s.iter().copied().fold(0.0, f32::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fill_keeps_the_real_neighbours_in_order_across_blocks() {
+        let mut b = Batch::new();
+        let xs: Vec<f32> = (0..100).map(|k| k as f32 * 0.1).collect();
+        let zero = vec![0.0f32; 100];
+        // Particle at x = 2.0, support² 1.0: real neighbours are x in [1.0, 3.0] but not itself.
+        for b0 in (0..100).step_by(BLOCK) {
+            let b1 = (b0 + BLOCK).min(100);
+            b.fill::<false>(2.0, 0.0, 0.0, b0, &xs[b0..b1], &xs[b0..b1], &zero[b0..b1], 1.0 + 1e-5);
+        }
+        let got: Vec<u32> = b.j[..b.n].to_vec();
+        assert_eq!(got, (10..=30).filter(|&k| k != 20).collect::<Vec<u32>>());
+        b.gather::<false>(&xs, &xs, &zero, &xs, &xs, &xs, &[], 1.0);
+        assert_eq!(b.padded(), 24);
+        assert_eq!((b.rr2[b.n], b.rho[b.n], b.dx[b.n]), (1.0, 1.0, 0.0), "padding slots are harmless");
+        assert_eq!(b.vx[0], xs[10]);
+    }
+
+    #[test]
+    fn lane_sums_add_every_slot() {
+        let x: Vec<f32> = (0..32).map(|k| k as f32).collect();
+        assert_eq!(lane_sum(&x, 32), (0..32).sum::<i32>() as f32);
+        assert_eq!(lane_sum(&x, 16), (0..16).sum::<i32>() as f32);
+        assert_eq!(lane_max(&x, 24), 23.0);
+        assert_eq!(lane_max(&[-1.0; 8], 8), 0.0);
+    }
+}
