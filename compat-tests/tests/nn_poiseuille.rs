@@ -341,16 +341,18 @@ fn narrowed(text: &str, len: f64) -> String {
 }
 
 /// τ_y/ρ = 0.04 against ideal Bingham: the published law needs m of about 2000 before its own
-/// steady plug is within 5% of the ideal one (2.95% at m = 3000, from [`steady_layers`]); the
-/// plug viscosity m·τ_y then sets dt near 1.6e-6 s, so the channel is 0.1 m long (8 particles
-/// per row, 846 in all) and dp = 0.0125 (the sheared layers 8 dp thick). Not met yet: measured
-/// RMS 6.4% and plug +7.8% against ideal Bingham (4.3% / +4.7% against the law's own steady
-/// solution, on top of the law's own 3% plug error).
+/// steady plug is within 5% of the ideal one (3.0% at m = 3000, 1.0% at m = 10000, from
+/// [`steady_layers`]), so this channel has m = 10000. The plug viscosity m·τ_y then sets dt
+/// near 1.6e-6 s, so the channel is 0.1 m long (4 particles per row). Measured: RMS 3.1% and
+/// plug +3.7% against ideal Bingham (2.4% / +2.7% against the law's own steady solution).
+/// With m = 3000 the law's own 3% took it past the bound: 5.6% / +6.8% at this dp, 6.4% / +7.8%
+/// at dp 0.0125. DualSPHysics' form with m = 20000 (the same law on this path) leaves the plug
+/// 88% slow: Morris' term with the whole η, see `particle_eta`.
 #[test]
-#[ignore = "a Bingham channel with m = 3000, 1.9 million steps (about 50 minutes on one thread); fails: 6.4% RMS, +7.8% plug measured"]
+#[ignore = "a Bingham channel with m = 10000, 1.6 million steps (about 15 minutes on one thread)"]
 fn bingham_published_tau004_matches_ideal() {
     let Some(text) = case_text() else { return };
-    let e = bingham_run(&narrowed(&text, 0.1), DP / 2.0, 0.04, 3000.0, HbpLaw::Published, Overrides::default(), 2.5);
+    let e = bingham_run(&narrowed(&text, 0.1), DP, 0.04, 10000.0, HbpLaw::Published, Overrides::default(), 2.5);
     assert!(e[0].0 < 0.05 && e[0].1.abs() < 0.05, "against ideal Bingham {:?}", e[0]);
 }
 
