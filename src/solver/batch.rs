@@ -63,7 +63,17 @@ impl Batch {
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn fill<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
-        debug_assert!(!self.full());
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
+        self.fill_avx512::<D3>(x, y, z, base, xs, ys, zs, ks2);
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx512f")))]
+        self.fill_scalar::<D3>(x, y, z, base, xs, ys, zs, ks2);
+    }
+
+    /// [`Batch::fill`] one candidate at a time.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_scalar<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+        assert!(!self.full());
         let m = xs.len().min(BLOCK);
         let (xs, ys, zs) = (&xs[..m], &ys[..m], &zs[..m]);
         let mut n = self.n;
@@ -83,6 +93,56 @@ impl Batch {
             self.dz[s] = dz;
             self.rr2[s] = rr2;
             n += (rr2 <= ks2 && rr2 >= ALMOSTZERO) as usize;
+        }
+        self.n = n;
+    }
+
+    /// [`Batch::fill`] 16 candidates at a time with AVX-512's compress-store, which writes the
+    /// real ones contiguously at slot n: the same slots, in the same order, with the same
+    /// arithmetic (no fused multiply-add) as [`Batch::fill_scalar`]. Built when the target has
+    /// AVX-512 (`.cargo/config.toml` builds for the host CPU).
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_avx512<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+        use std::arch::x86_64::*;
+        assert!(!self.full());
+        let m = xs.len().min(BLOCK);
+        assert!(zs.len() >= m && (!D3 || ys.len() >= m));
+        let mut n = self.n;
+        let mut k = 0;
+        // SAFETY: this is compiled only for targets with AVX-512F (the cfg above), so the
+        // intrinsics are available. The masked loads read only lanes k..m of slices at least m
+        // long; the compress-stores write popcount(real) ≤ m − k slots from n, and n + m ≤ BATCH
+        // because the batch was not full before this block (asserted above).
+        unsafe {
+            let (px, py, pz) = (_mm512_set1_ps(x), _mm512_set1_ps(y), _mm512_set1_ps(z));
+            let (lim, tiny) = (_mm512_set1_ps(ks2), _mm512_set1_ps(ALMOSTZERO));
+            let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+            while k < m {
+                let rem = m - k;
+                let lanes: __mmask16 = if rem >= 16 { 0xffff } else { ((1u32 << rem) - 1) as u16 };
+                let dx = _mm512_sub_ps(px, _mm512_maskz_loadu_ps(lanes, xs.as_ptr().add(k)));
+                let dz = _mm512_sub_ps(pz, _mm512_maskz_loadu_ps(lanes, zs.as_ptr().add(k)));
+                let (dy, rr2) = if D3 {
+                    let dy = _mm512_sub_ps(py, _mm512_maskz_loadu_ps(lanes, ys.as_ptr().add(k)));
+                    (dy, _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz)))
+                } else {
+                    // dx² + 0 + dz² of the scalar path: adding +0 to dx² ≥ 0 is exact.
+                    (dx, _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dz, dz)))
+                };
+                let real = _mm512_mask_cmp_ps_mask::<_CMP_LE_OQ>(lanes, rr2, lim) & _mm512_cmp_ps_mask::<_CMP_GE_OQ>(rr2, tiny);
+                let j = _mm512_add_epi32(iota, _mm512_set1_epi32((base + k) as i32));
+                _mm512_mask_compressstoreu_epi32(self.j.as_mut_ptr().add(n).cast(), real, j);
+                _mm512_mask_compressstoreu_ps(self.dx.as_mut_ptr().add(n).cast(), real, dx);
+                if D3 {
+                    _mm512_mask_compressstoreu_ps(self.dy.as_mut_ptr().add(n).cast(), real, dy);
+                }
+                _mm512_mask_compressstoreu_ps(self.dz.as_mut_ptr().add(n).cast(), real, dz);
+                _mm512_mask_compressstoreu_ps(self.rr2.as_mut_ptr().add(n).cast(), real, rr2);
+                n += real.count_ones() as usize;
+                k += 16;
+            }
         }
         self.n = n;
     }
@@ -160,6 +220,53 @@ mod tests {
         assert_eq!(b.padded(), 24);
         assert_eq!((b.rr2[b.n], b.rho[b.n], b.dx[b.n]), (1.0, 1.0, 0.0), "padding slots are harmless");
         assert_eq!(b.vx[0], xs[10]);
+    }
+
+    /// The fill built for this target (AVX-512 where available) keeps the same slots as the
+    /// scalar one, bit for bit, in 2D and 3D, on blocks of every length up to BLOCK.
+    #[test]
+    fn fill_matches_the_scalar_fill() {
+        let mut seed = 12345u32;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let xs: Vec<f32> = (0..200).map(|_| rnd()).collect();
+        let ys: Vec<f32> = (0..200).map(|_| rnd()).collect();
+        let zs: Vec<f32> = (0..200).map(|_| rnd()).collect();
+        for len in 1..=BLOCK {
+            let (mut a, mut b) = (Batch::new(), Batch::new());
+            let (mut a3, mut b3) = (Batch::new(), Batch::new());
+            for b0 in (0..200 - BLOCK).step_by(len) {
+                let r = b0..b0 + len;
+                for (p, q) in [(&mut a, &mut b)] {
+                    if p.full() {
+                        (p.n, q.n) = (0, 0);
+                    }
+                    p.fill::<false>(xs[0], 0.0, zs[0], b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
+                    q.fill_scalar::<false>(xs[0], 0.0, zs[0], b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
+                }
+                for (p, q) in [(&mut a3, &mut b3)] {
+                    if p.full() {
+                        (p.n, q.n) = (0, 0);
+                    }
+                    p.fill::<true>(xs[0], ys[0], zs[0], b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
+                    q.fill_scalar::<true>(xs[0], ys[0], zs[0], b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
+                }
+                for (p, q, d3) in [(&a, &b, false), (&a3, &b3, true)] {
+                    assert_eq!(p.n, q.n, "len {len} d3 {d3}");
+                    let n = p.n;
+                    assert_eq!(p.j[..n], q.j[..n]);
+                    for (u, v) in [(&p.dx, &q.dx), (&p.dz, &q.dz), (&p.rr2, &q.rr2)] {
+                        assert!(u[..n].iter().zip(&v[..n]).all(|(s, t)| s.to_bits() == t.to_bits()));
+                    }
+                    if d3 {
+                        assert!(p.dy[..n].iter().zip(&q.dy[..n]).all(|(s, t)| s.to_bits() == t.to_bits()));
+                    }
+                }
+            }
+            assert!(a.n + a3.n > 0);
+        }
     }
 
     #[test]
