@@ -17,64 +17,50 @@ pub const BATCH: usize = 256;
 /// Accumulator lanes of the sums.
 pub const LANES: usize = 8;
 
-/// Real neighbours (absolute index `j` in the group, offset r_ab and r²) and, after
-/// [`Batch::gather`], their fields. Slots n..padded() hold harmless values: zero offset,
-/// r² = `pad_rr2`, unit density, zero velocity and pressure.
-pub struct Batch {
+/// Real neighbours of one particle: index `j` in the group, offset r_ab and r², in candidate
+/// order. `CAP` (a power of two) bounds how many one [`Slots::append`] may hold.
+pub struct Slots<const CAP: usize> {
     pub n: usize,
-    pub j: [u32; BATCH],
-    pub dx: [f32; BATCH],
-    pub dy: [f32; BATCH],
-    pub dz: [f32; BATCH],
-    pub rr2: [f32; BATCH],
-    pub vx: [f32; BATCH],
-    pub vy: [f32; BATCH],
-    pub vz: [f32; BATCH],
-    pub rho: [f32; BATCH],
-    pub irho: [f32; BATCH],
-    pub press: [f32; BATCH],
-    pub tens: [f32; BATCH],
+    pub j: [u32; CAP],
+    pub dx: [f32; CAP],
+    pub dy: [f32; CAP],
+    pub dz: [f32; CAP],
+    pub rr2: [f32; CAP],
 }
 
-impl Batch {
-    #[inline(always)]
-    pub fn new() -> Batch {
-        let z = [0.0f32; BATCH];
-        Batch { n: 0, j: [0; BATCH], dx: z, dy: z, dz: z, rr2: z, vx: z, vy: z, vz: z, rho: z, irho: z, press: z, tens: z }
-    }
+/// The real neighbours among one block of candidates, block-relative (`j` < BLOCK): what the
+/// boundary and multiphase loops visit one by one.
+pub type Near = Slots<BLOCK>;
 
-    /// Whether another block of candidates may not fit (then flush first).
+impl<const CAP: usize> Slots<CAP> {
     #[inline(always)]
-    pub fn full(&self) -> bool {
-        self.n + BLOCK > BATCH
-    }
-
-    /// Slots the physics loop runs over: n rounded up to whole lanes.
-    #[inline(always)]
-    pub fn padded(&self) -> usize {
-        self.n.div_ceil(LANES) * LANES
+    pub fn new() -> Self {
+        const { assert!(CAP.is_power_of_two() && CAP >= BLOCK) };
+        let z = [0.0f32; CAP];
+        Slots { n: 0, j: [0; CAP], dx: z, dy: z, dz: z, rr2: z }
     }
 
     /// Distance pre-pass over candidates `base + k` (k < BLOCK) at `xs[k], ys[k], zs[k]`,
     /// relative to `(x, y, z)`, appending the real ones (inside 2h, not the particle itself).
-    /// Branch-free: every candidate is written to slot `n` and `n` advances only for a real
-    /// neighbour; whether a candidate is inside 2h is close to a coin toss in the sorted order,
-    /// so a branch here would mispredict about once per real neighbour.
+    /// Needs room for the whole block: n + BLOCK ≤ CAP.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn fill<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+    pub fn append<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
         #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
-        self.fill_avx512::<D3>(x, y, z, base, xs, ys, zs, ks2);
+        self.append_avx512::<D3>(x, y, z, base, xs, ys, zs, ks2);
         #[cfg(not(all(target_arch = "x86_64", target_feature = "avx512f")))]
-        self.fill_scalar::<D3>(x, y, z, base, xs, ys, zs, ks2);
+        self.append_scalar::<D3>(x, y, z, base, xs, ys, zs, ks2);
     }
 
-    /// [`Batch::fill`] one candidate at a time.
+    /// [`Slots::append`] one candidate at a time. Branch-free: every candidate is written to
+    /// slot `n` and `n` advances only for a real neighbour; whether a candidate is inside 2h
+    /// is close to a coin toss in the sorted order, so a branch here would mispredict about
+    /// once per real neighbour.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn fill_scalar<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
-        assert!(!self.full());
+    pub fn append_scalar<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
         let m = xs.len().min(BLOCK);
+        assert!(self.n + m <= CAP);
         let (xs, ys, zs) = (&xs[..m], &ys[..m], &zs[..m]);
         let mut n = self.n;
         for k in 0..m {
@@ -82,9 +68,9 @@ impl Batch {
             let dy = if D3 { y - ys[k] } else { 0.0 };
             let dz = z - zs[k];
             let rr2 = dx * dx + dy * dy + dz * dz;
-            // n < BATCH (not full before the block): the mask never changes the index, it
+            // n < CAP (asserted room for the block): the mask never changes the index, it
             // only lets the compiler drop the bounds checks.
-            let s = n & (BATCH - 1);
+            let s = n & (CAP - 1);
             self.j[s] = (base + k) as u32;
             self.dx[s] = dx;
             if D3 {
@@ -97,24 +83,23 @@ impl Batch {
         self.n = n;
     }
 
-    /// [`Batch::fill`] 16 candidates at a time with AVX-512's compress-store, which writes the
-    /// real ones contiguously at slot n: the same slots, in the same order, with the same
-    /// arithmetic (no fused multiply-add) as [`Batch::fill_scalar`]. Built when the target has
-    /// AVX-512 (`.cargo/config.toml` builds for the host CPU).
+    /// [`Slots::append`] 16 candidates at a time with AVX-512's compress-store, which writes
+    /// the real ones contiguously at slot n: the same slots, in the same order, with the same
+    /// arithmetic (no fused multiply-add) as [`Slots::append_scalar`]. Built when the target
+    /// has AVX-512 (`.cargo/config.toml` builds for the host CPU).
     #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn fill_avx512<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+    pub fn append_avx512<const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
         use std::arch::x86_64::*;
-        assert!(!self.full());
         let m = xs.len().min(BLOCK);
-        assert!(zs.len() >= m && (!D3 || ys.len() >= m));
+        assert!(self.n + m <= CAP && zs.len() >= m && (!D3 || ys.len() >= m));
         let mut n = self.n;
         let mut k = 0;
         // SAFETY: this is compiled only for targets with AVX-512F (the cfg above), so the
         // intrinsics are available. The masked loads read only lanes k..m of slices at least m
-        // long; the compress-stores write popcount(real) ≤ m − k slots from n, and n + m ≤ BATCH
-        // because the batch was not full before this block (asserted above).
+        // long; the compress-stores write popcount(real) ≤ m − k slots from n, and n + m ≤ CAP
+        // (asserted above).
         unsafe {
             let (px, py, pz) = (_mm512_set1_ps(x), _mm512_set1_ps(y), _mm512_set1_ps(z));
             let (lim, tiny) = (_mm512_set1_ps(ks2), _mm512_set1_ps(ALMOSTZERO));
@@ -146,6 +131,50 @@ impl Batch {
         }
         self.n = n;
     }
+}
+
+impl Near {
+    /// The real neighbours among candidates `xs, ys, zs` (at most BLOCK), block-relative.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill<const D3: bool>(&mut self, x: f32, y: f32, z: f32, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
+        self.n = 0;
+        self.append::<D3>(x, y, z, 0, xs, ys, zs, ks2);
+    }
+}
+
+/// Real neighbours collected over all spans of one group (absolute index `j` in the group)
+/// and, after [`Batch::gather`], their fields. Slots n..padded() hold harmless values: zero
+/// offset, r² = `pad_rr2`, unit density, zero velocity and pressure.
+pub struct Batch {
+    pub s: Slots<BATCH>,
+    pub vx: [f32; BATCH],
+    pub vy: [f32; BATCH],
+    pub vz: [f32; BATCH],
+    pub rho: [f32; BATCH],
+    pub irho: [f32; BATCH],
+    pub press: [f32; BATCH],
+    pub tens: [f32; BATCH],
+}
+
+impl Batch {
+    #[inline(always)]
+    pub fn new() -> Batch {
+        let z = [0.0f32; BATCH];
+        Batch { s: Slots::new(), vx: z, vy: z, vz: z, rho: z, irho: z, press: z, tens: z }
+    }
+
+    /// Whether another block of candidates may not fit (then flush first).
+    #[inline(always)]
+    pub fn full(&self) -> bool {
+        self.s.n + BLOCK > BATCH
+    }
+
+    /// Slots the physics loop runs over: n rounded up to whole lanes.
+    #[inline(always)]
+    pub fn padded(&self) -> usize {
+        self.s.n.div_ceil(LANES) * LANES
+    }
 
     /// Copies the neighbours' fields into the slots and pads to whole lanes. `tens` is read
     /// only when not empty (the cubic kernel's tensile term), `vy` only in 3D.
@@ -153,8 +182,8 @@ impl Batch {
     #[allow(clippy::too_many_arguments)]
     pub fn gather<const D3: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], rho: &[f32], irho: &[f32], press: &[f32], tens: &[f32], pad_rr2: f32) {
         let tensile = !tens.is_empty();
-        for k in 0..self.n {
-            let j = self.j[k] as usize;
+        for k in 0..self.s.n {
+            let j = self.s.j[k] as usize;
             self.vx[k] = vx[j];
             if D3 {
                 self.vy[k] = vy[j];
@@ -167,9 +196,9 @@ impl Batch {
                 self.tens[k] = tens[j];
             }
         }
-        for k in self.n..self.padded() {
-            self.j[k] = 0;
-            (self.dx[k], self.dy[k], self.dz[k], self.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
+        for k in self.s.n..self.padded() {
+            self.s.j[k] = 0;
+            (self.s.dx[k], self.s.dy[k], self.s.dz[k], self.s.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
             (self.vx[k], self.vy[k], self.vz[k]) = (0.0, 0.0, 0.0);
             (self.rho[k], self.irho[k], self.press[k], self.tens[k]) = (1.0, 1.0, 0.0, 0.0);
         }
@@ -205,68 +234,63 @@ mod tests {
     use super::*;
 
     #[test]
-    fn fill_keeps_the_real_neighbours_in_order_across_blocks() {
+    fn batch_keeps_the_real_neighbours_in_order_across_blocks() {
         let mut b = Batch::new();
         let xs: Vec<f32> = (0..100).map(|k| k as f32 * 0.1).collect();
         let zero = vec![0.0f32; 100];
         // Particle at x = 2.0, support² 1.0: real neighbours are x in [1.0, 3.0] but not itself.
         for b0 in (0..100).step_by(BLOCK) {
             let b1 = (b0 + BLOCK).min(100);
-            b.fill::<false>(2.0, 0.0, 0.0, b0, &xs[b0..b1], &xs[b0..b1], &zero[b0..b1], 1.0 + 1e-5);
+            b.s.append::<false>(2.0, 0.0, 0.0, b0, &xs[b0..b1], &xs[b0..b1], &zero[b0..b1], 1.0 + 1e-5);
         }
-        let got: Vec<u32> = b.j[..b.n].to_vec();
+        let got: Vec<u32> = b.s.j[..b.s.n].to_vec();
         assert_eq!(got, (10..=30).filter(|&k| k != 20).collect::<Vec<u32>>());
         b.gather::<false>(&xs, &xs, &zero, &xs, &xs, &xs, &[], 1.0);
         assert_eq!(b.padded(), 24);
-        assert_eq!((b.rr2[b.n], b.rho[b.n], b.dx[b.n]), (1.0, 1.0, 0.0), "padding slots are harmless");
+        let n = b.s.n;
+        assert_eq!((b.s.rr2[n], b.rho[n], b.s.dx[n]), (1.0, 1.0, 0.0), "padding slots are harmless");
         assert_eq!(b.vx[0], xs[10]);
     }
 
-    /// The fill built for this target (AVX-512 where available) keeps the same slots as the
-    /// scalar one, bit for bit, in 2D and 3D, on blocks of every length up to BLOCK.
+    /// The append built for this target (AVX-512 where available) keeps the same slots as
+    /// the scalar one, bit for bit, in 2D and 3D, for blocks of every length up to BLOCK.
     #[test]
-    fn fill_matches_the_scalar_fill() {
+    fn append_matches_the_scalar_append() {
         let mut seed = 12345u32;
         let mut rnd = || {
             seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
             (seed >> 8) as f32 / (1u32 << 24) as f32
         };
-        let xs: Vec<f32> = (0..200).map(|_| rnd()).collect();
-        let ys: Vec<f32> = (0..200).map(|_| rnd()).collect();
-        let zs: Vec<f32> = (0..200).map(|_| rnd()).collect();
+        let p: Vec<[f32; 3]> = (0..200).map(|_| [rnd(), rnd(), rnd()]).collect();
+        let (xs, ys, zs): (Vec<f32>, Vec<f32>, Vec<f32>) = (p.iter().map(|q| q[0]).collect(), p.iter().map(|q| q[1]).collect(), p.iter().map(|q| q[2]).collect());
+        let same = |u: &[f32], v: &[f32]| u.iter().zip(v).all(|(s, t)| s.to_bits() == t.to_bits());
+        let mut total = 0;
         for len in 1..=BLOCK {
-            let (mut a, mut b) = (Batch::new(), Batch::new());
-            let (mut a3, mut b3) = (Batch::new(), Batch::new());
-            for b0 in (0..200 - BLOCK).step_by(len) {
-                let r = b0..b0 + len;
-                for (p, q) in [(&mut a, &mut b)] {
-                    if p.full() {
-                        (p.n, q.n) = (0, 0);
+            for d3 in [false, true] {
+                let (mut a, mut b) = (Slots::<BATCH>::new(), Slots::<BATCH>::new());
+                for b0 in (0..200 - BLOCK).step_by(len) {
+                    if a.n + BLOCK > BATCH {
+                        (a.n, b.n) = (0, 0);
                     }
-                    p.fill::<false>(xs[0], 0.0, zs[0], b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
-                    q.fill_scalar::<false>(xs[0], 0.0, zs[0], b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
-                }
-                for (p, q) in [(&mut a3, &mut b3)] {
-                    if p.full() {
-                        (p.n, q.n) = (0, 0);
-                    }
-                    p.fill::<true>(xs[0], ys[0], zs[0], b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
-                    q.fill_scalar::<true>(xs[0], ys[0], zs[0], b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
-                }
-                for (p, q, d3) in [(&a, &b, false), (&a3, &b3, true)] {
-                    assert_eq!(p.n, q.n, "len {len} d3 {d3}");
-                    let n = p.n;
-                    assert_eq!(p.j[..n], q.j[..n]);
-                    for (u, v) in [(&p.dx, &q.dx), (&p.dz, &q.dz), (&p.rr2, &q.rr2)] {
-                        assert!(u[..n].iter().zip(&v[..n]).all(|(s, t)| s.to_bits() == t.to_bits()));
-                    }
+                    let r = b0..b0 + len;
+                    let (x, y, z) = (xs[0], if d3 { ys[0] } else { 0.0 }, zs[0]);
                     if d3 {
-                        assert!(p.dy[..n].iter().zip(&q.dy[..n]).all(|(s, t)| s.to_bits() == t.to_bits()));
+                        a.append::<true>(x, y, z, b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
+                        b.append_scalar::<true>(x, y, z, b0, &xs[r.clone()], &ys[r.clone()], &zs[r.clone()], 0.09);
+                    } else {
+                        a.append::<false>(x, y, z, b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
+                        b.append_scalar::<false>(x, y, z, b0, &xs[r.clone()], &xs[r.clone()], &zs[r.clone()], 0.09);
                     }
+                    let n = a.n;
+                    assert_eq!(n, b.n, "len {len} 3D {d3}");
+                    assert_eq!(a.j[..n], b.j[..n]);
+                    assert!(same(&a.dx[..n], &b.dx[..n]) && same(&a.dz[..n], &b.dz[..n]) && same(&a.rr2[..n], &b.rr2[..n]));
+                    assert!(!d3 || same(&a.dy[..n], &b.dy[..n]));
+                    total += n;
                 }
             }
-            assert!(a.n + a3.n > 0);
         }
+        assert!(total > 5_000, "the test saw {total} neighbours");
     }
 
     #[test]

@@ -9,6 +9,7 @@
 
 use rayon::prelude::*;
 
+pub use super::batch::Near;
 use super::batch::{lane_max, lane_sum, Batch, BATCH};
 use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
@@ -134,57 +135,9 @@ struct Me {
     tau: Sym,
 }
 
-/// Candidates distance-tested per block of [`near`]; the block's real neighbours go to a
-/// stack buffer of this size.
+/// Candidates distance-tested per block; a block's real neighbours go to a stack buffer of
+/// this size ([`Near`]).
 pub const BLOCK: usize = 64;
-
-/// The real neighbours (inside 2h, not the particle itself) among a block of candidates, with
-/// their offsets r_ab and r², in candidate order.
-pub struct Near {
-    pub n: usize,
-    pub j: [u32; BLOCK],
-    pub dx: [f32; BLOCK],
-    pub dy: [f32; BLOCK],
-    pub dz: [f32; BLOCK],
-    pub rr2: [f32; BLOCK],
-}
-
-impl Near {
-    #[inline(always)]
-    pub fn new() -> Near {
-        Near { n: 0, j: [0; BLOCK], dx: [0.0; BLOCK], dy: [0.0; BLOCK], dz: [0.0; BLOCK], rr2: [0.0; BLOCK] }
-    }
-
-    /// Distance pre-pass over candidates `xs[k], ys[k], zs[k]` (k < BLOCK), relative to
-    /// `(x, y, z)`. Branch-free: every candidate is written to slot `n` and `n` advances only
-    /// for a real neighbour. Whether a candidate is inside 2h is close to a coin toss in the
-    /// 2D/3D sorted order, so a branch here mispredicts about once per real neighbour; this
-    /// loop does not, and the physics loop after it runs on real neighbours only.
-    #[inline(always)]
-    pub fn fill<const D3: bool>(&mut self, x: f32, y: f32, z: f32, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
-        let m = xs.len().min(BLOCK);
-        let (xs, ys, zs) = (&xs[..m], &ys[..m], &zs[..m]);
-        let mut n = 0usize;
-        for k in 0..m {
-            let dx = x - xs[k];
-            let dy = if D3 { y - ys[k] } else { 0.0 };
-            let dz = z - zs[k];
-            let rr2 = dx * dx + dy * dy + dz * dz;
-            // n ≤ k < BLOCK, so the mask never changes the index; it only lets the compiler
-            // drop the bounds checks.
-            let s = n & (BLOCK - 1);
-            self.j[s] = k as u32;
-            self.dx[s] = dx;
-            if D3 {
-                self.dy[s] = dy;
-            }
-            self.dz[s] = dz;
-            self.rr2[s] = rr2;
-            n += (rr2 <= ks2 && rr2 >= ALMOSTZERO) as usize;
-        }
-        self.n = n;
-    }
-}
 
 /// Per-slot results of one batch's physics loop (summed in lanes after it), and the
 /// neighbours' SPS stresses gathered for it.
@@ -235,7 +188,7 @@ fn group<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTerm,
                 physics::<D3, BOUND, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
             }
             let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
-            w.b.fill::<D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], pc.ks2);
+            w.b.s.append::<D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], pc.ks2);
             b0 = b1;
         }
     });
@@ -255,7 +208,7 @@ fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTer
     c: &mut Contrib,
     acc: &mut Acc,
 ) {
-    let n = b.n;
+    let n = b.s.n;
     if n == 0 {
         return;
     }
@@ -273,7 +226,7 @@ fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTer
     let sps_b = V::SPS && !BOUND;
     if sps_b {
         for k in 0..np {
-            let tb = if k < n { g.tau[b.j[k] as usize] } else { [0.0; 6] };
+            let tb = if k < n { g.tau[b.s.j[k] as usize] } else { [0.0; 6] };
             for q in 0..6 {
                 c.tau[q][k] = tb[q];
             }
@@ -282,8 +235,8 @@ fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTer
     let bb = &*b;
     let (mass, visco) = if BOUND { (pc.mass_bound, pc.visco_bound) } else { (pc.mass_fluid, pc.visco_fluid) };
     for k in 0..np {
-        let (dx, dz, rr2) = (bb.dx[k], bb.dz[k], bb.rr2[k]);
-        let dy = if D3 { bb.dy[k] } else { 0.0 };
+        let (dx, dz, rr2) = (bb.s.dx[k], bb.s.dz[k], bb.s.rr2[k]);
+        let dy = if D3 { bb.s.dy[k] } else { 0.0 };
         let fac = if k < n { t.kernel.fac(rr2) } else { 0.0 };
         let fr = [fac * dx, fac * dy, fac * dz];
         let (rho_b, irho_b) = (bb.rho[k], bb.irho[k]);
@@ -344,7 +297,7 @@ fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTer
             acc.grad[q] += lane_sum(&c.grad[q], np);
         }
     }
-    b.n = 0;
+    b.s.n = 0;
 }
 
 /// Interaction of every fluid particle with its fluid and boundary neighbours. Writes the
