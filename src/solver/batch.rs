@@ -8,7 +8,11 @@
 //! reorder; eight accumulators (slot k goes to lane k mod 8), added in a fixed tree at the
 //! end, give the same result whatever the thread count, and vectorise.
 
-use super::forces::{ALMOSTZERO, BLOCK};
+use super::forces::ALMOSTZERO;
+
+/// Candidates distance-tested per block ([`Slots::append`]); a block's real neighbours go to
+/// a stack buffer of this size ([`Near`]).
+pub const BLOCK: usize = 64;
 
 /// Slots of one batch. A batch is flushed (its physics run) when a block of candidates
 /// might not fit, so it holds between `BATCH - BLOCK` and `BATCH` neighbours when flushed

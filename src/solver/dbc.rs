@@ -8,8 +8,9 @@
 
 use rayon::prelude::*;
 
+use super::batch::{Near, BLOCK};
 use super::cells::Grid;
-use super::forces::{Counts, Hot, Near, PairConsts, BLOCK, CHUNK};
+use super::forces::{Counts, Hot, PairConsts, CHUNK};
 use super::kernel::Kernel;
 use super::periodic::Ghosts;
 

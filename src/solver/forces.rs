@@ -4,13 +4,12 @@
 //!
 //! Monomorphised over dimension, kernel, viscosity, DDT and shifting, so a case pays only for
 //! the terms it uses (2D never touches y). Parallel over particles with rayon; each particle
-//! sums its own neighbours in the cell-list order, so there are no write races and the result
-//! does not depend on the thread count (bit-for-bit).
+//! sums its own neighbours in the cell-list order (in fixed lanes, [`super::batch`]), so there
+//! are no write races and the result does not depend on the thread count (bit-for-bit).
 
 use rayon::prelude::*;
 
-pub use super::batch::Near;
-use super::batch::{lane_max, lane_sum, Batch, BATCH};
+use super::batch::{lane_max, lane_sum, Batch, BATCH, BLOCK};
 use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
 use super::kernel::Kernel;
@@ -135,10 +134,6 @@ struct Me {
     tau: Sym,
 }
 
-/// Candidates distance-tested per block; a block's real neighbours go to a stack buffer of
-/// this size ([`Near`]).
-pub const BLOCK: usize = 64;
-
 /// Per-slot results of one batch's physics loop (summed in lanes after it), and the
 /// neighbours' SPS stresses gathered for it.
 struct Contrib {
@@ -158,6 +153,7 @@ struct Work {
 }
 
 impl Work {
+    /// Boxed: about 40 KB, too much for a stack frame of a rayon worker per chunk.
     fn new() -> Box<Work> {
         let z = [0.0f32; BATCH];
         Box::new(Work { b: Batch::new(), c: Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] } })

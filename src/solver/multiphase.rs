@@ -23,9 +23,10 @@
 
 use rayon::prelude::*;
 
+use super::batch::{Near, BLOCK};
 use super::cells::Grid;
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
-use super::forces::{Counts, GhostGroups, Hot, Near, CHUNK};
+use super::forces::{Counts, GhostGroups, Hot, CHUNK};
 use super::kernel::Kernel;
 use super::rheology::Hbp32;
 use super::shifting;
@@ -205,7 +206,7 @@ fn scan<const D3: bool, const BOUND: bool, V: Visit>(
         acc.checked += (hi - lo) as u32;
         let mut b0 = lo;
         while b0 < hi {
-            let b1 = (b0 + super::forces::BLOCK).min(hi);
+            let b1 = (b0 + BLOCK).min(hi);
             let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
             near.fill::<D3>(me.x, me.y, me.z, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
             acc.real += near.n as u32;
