@@ -201,7 +201,6 @@ impl Batch {
             }
         }
         for k in self.s.n..self.padded() {
-            self.s.j[k] = 0;
             (self.s.dx[k], self.s.dy[k], self.s.dz[k], self.s.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
             (self.vx[k], self.vy[k], self.vz[k]) = (0.0, 0.0, 0.0);
             (self.rho[k], self.irho[k], self.press[k], self.tens[k]) = (1.0, 1.0, 0.0, 0.0);

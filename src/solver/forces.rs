@@ -146,14 +146,14 @@ struct Contrib {
     tau: [[f32; BATCH]; 6],
 }
 
-/// One chunk's scratch: the neighbour batch and its per-slot results.
+/// Scratch of the pair loop: the neighbour batch and its per-slot results.
 struct Work {
     b: Batch,
     c: Contrib,
 }
 
 impl Work {
-    /// Boxed: about 40 KB, too much for a stack frame of a rayon worker per chunk.
+    /// Boxed: about 40 KB, too much for a rayon worker's stack frame.
     fn new() -> Box<Work> {
         let z = [0.0f32; BATCH];
         Box::new(Work { b: Batch::new(), c: Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] } })
@@ -327,9 +327,10 @@ pub fn fluid_forces<const D3: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: Shif
         .zip(shift.par_chunks_mut(CHUNK))
         .zip(grad_c.into_par_iter())
         .enumerate()
-        .map(|(ci, (((ace_c, ar_c), sh_c), gr_c))| {
+        // One scratch per rayon job, not per chunk: zeroing 40 KB per 256 particles was a few
+        // percent of the step. Every slot a batch reads is written first, so reuse is exact.
+        .map_init(Work::new, |w, (ci, (((ace_c, ar_c), sh_c), gr_c))| {
             let mut counts = Counts::default();
-            let mut w = Work::new();
             for k in 0..ace_c.len() {
                 let i = ci * CHUNK + k;
                 let me = Me {
@@ -356,17 +357,17 @@ pub fn fluid_forces<const D3: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: Shif
                     checked: 0,
                 };
                 let sp = grid.spans([me.x, me.y, me.z], support);
-                group::<D3, false, K, V, D, S>(t, pc, &me, fl, &sp, fbegin, &mut w, &mut acc);
+                group::<D3, false, K, V, D, S>(t, pc, &me, fl, &sp, fbegin, w, &mut acc);
                 if !bd.is_empty() {
-                    group::<D3, true, K, V, D, S>(t, pc, &me, bd, &sp, bbegin, &mut w, &mut acc);
+                    group::<D3, true, K, V, D, S>(t, pc, &me, bd, &sp, bbegin, w, &mut acc);
                 }
                 // Periodic copies, after the real particles (empty without periodicity).
                 let (fg, bg) = (&ghosts.fluid, &ghosts.bound);
                 if !fg.hot.is_empty() {
-                    group::<D3, false, K, V, D, S>(t, pc, &me, &fg.hot, &sp, &fg.begin, &mut w, &mut acc);
+                    group::<D3, false, K, V, D, S>(t, pc, &me, &fg.hot, &sp, &fg.begin, w, &mut acc);
                 }
                 if !bg.hot.is_empty() {
-                    group::<D3, true, K, V, D, S>(t, pc, &me, &bg.hot, &sp, &bg.begin, &mut w, &mut acc);
+                    group::<D3, true, K, V, D, S>(t, pc, &me, &bg.hot, &sp, &bg.begin, w, &mut acc);
                 }
                 ace_c[k] = acc.ace;
                 ar_c[k] = acc.ar + if D::ACTIVE && !acc.ddt_off { acc.delta } else { 0.0 };
