@@ -206,6 +206,25 @@ impl Batch {
             (self.rho[k], self.irho[k], self.press[k], self.tens[k]) = (1.0, 1.0, 0.0, 0.0);
         }
     }
+
+    /// [`Batch::gather`] of the velocities and 1/ρ only (density, pressure and the tensile
+    /// term are left as they are: a pass that reads them must use `gather`).
+    #[inline(always)]
+    pub fn gather_vel<const D3: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], irho: &[f32], pad_rr2: f32) {
+        for k in 0..self.s.n {
+            let j = self.s.j[k] as usize;
+            self.vx[k] = vx[j];
+            if D3 {
+                self.vy[k] = vy[j];
+            }
+            self.vz[k] = vz[j];
+            self.irho[k] = irho[j];
+        }
+        for k in self.s.n..self.padded() {
+            (self.s.dx[k], self.s.dy[k], self.s.dz[k], self.s.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
+            (self.vx[k], self.vy[k], self.vz[k], self.irho[k]) = (0.0, 0.0, 0.0, 1.0);
+        }
+    }
 }
 
 /// Σ x over slots 0..np (np a multiple of LANES), in lanes added in a fixed tree.

@@ -28,6 +28,7 @@ pub mod timestep;
 pub mod velgrad;
 pub mod verlet;
 pub mod viscosity;
+pub mod vmath;
 
 use std::time::Instant;
 

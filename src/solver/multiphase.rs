@@ -23,12 +23,12 @@
 
 use rayon::prelude::*;
 
-use super::batch::{Near, BLOCK};
-use super::cells::Grid;
+use super::batch::{lane_max, lane_sum, Batch, BATCH, BLOCK};
+use super::cells::{Grid, Spans};
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
 use super::forces::{Counts, GhostGroups, Hot, CHUNK};
 use super::kernel::Kernel;
-use super::rheology::Hbp32;
+use super::rheology::{self, Hbp32};
 use super::shifting;
 use super::sps::Sym;
 use super::velgrad;
@@ -60,25 +60,6 @@ impl NnDdt {
     #[inline(always)]
     fn bound_switches_off(&self) -> bool {
         matches!(self, NnDdt::Molteni(_) | NnDdt::Fourtakas(_))
-    }
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn pair(
-        &self,
-        rho_a: f32,
-        rho_b: f32,
-        irho_b: f32,
-        drz: f32,
-        irr: f32,
-        dot3: f32,
-        mass: f32,
-    ) -> f32 {
-        match self {
-            NnDdt::None => 0.0,
-            NnDdt::Molteni(t) => t.pair(rho_a, rho_b, irho_b, drz, irr, dot3, mass),
-            NnDdt::Fourtakas(t) => t.pair(rho_a, rho_b, irho_b, drz, irr, dot3, mass),
-            NnDdt::FourtakasFull(t) => t.pair(rho_a, rho_b, irho_b, drz, irr, dot3, mass),
-        }
     }
 }
 
@@ -146,11 +127,7 @@ impl Me {
             tens: if K::TENSILE { fl.tens[i] } else { 0.0 },
             phase: fl.phase[i],
             eta: if pass2 && !consteq { fl.eta[i] } else { 0.0 },
-            tau: if pass2 && stress {
-                fl.tau[i]
-            } else {
-                [0.0; 6]
-            },
+            tau: if pass2 && stress { fl.tau[i] } else { [0.0; 6] },
         }
     }
 }
@@ -170,35 +147,110 @@ struct Acc {
     checked: u32,
 }
 
-/// What a pass does with one real neighbour: `BOUND` = a boundary particle, `j` its index in
-/// group `g`. A trait rather than a closure so each of the four neighbour groups gets its own
-/// inlined copy with `BOUND` a constant.
-trait Visit {
-    fn pair<const BOUND: bool>(
-        &self,
-        acc: &mut Acc,
-        g: &Hot,
-        j: usize,
-        dx: f32,
-        dy: f32,
-        dz: f32,
-        rr2: f32,
-    );
+/// Scratch of the multiphase pair loops: the neighbour batch, what depends on the
+/// neighbour's phase (gathered per slot next to the batch's fields) and the per-slot results
+/// summed in lanes after each batch ([`super::batch`]).
+struct Work {
+    b: Batch,
+    /// The neighbour's mass (MassBound for a boundary neighbour; 0 in padding).
+    mass: [f32; BATCH],
+    /// 1 where the neighbour is of a's phase (density diffusion), else 0.
+    same: [f32; BATCH],
+    /// 0 where the multiphase shifting rule skips the pair, else 1.
+    shm: [f32; BATCH],
+    /// FDA: the law of the neighbour's phase (a's for a boundary neighbour).
+    hk: [f32; BATCH],
+    hty: [f32; BATCH],
+    hm: [f32; BATCH],
+    hn: [f32; BATCH],
+    /// FDA pass 1: η of the pair, and |D| or γ̇ it is taken at; pass 2: η_b.
+    eta: [f32; BATCH],
+    dmag: [f32; BATCH],
+    /// Pass 2: τ_b.
+    tau: [[f32; BATCH]; 6],
+    fac: [f32; BATCH],
+    irr: [f32; BATCH],
+    drfr: [f32; BATCH],
+    ace: [[f32; BATCH]; 3],
+    ar: [f32; BATCH],
+    delta: [f32; BATCH],
+    visc: [f32; BATCH],
+    sh: [[f32; BATCH]; 4],
+    grad: [[f32; BATCH]; 6],
 }
 
-/// The real neighbours of `me` (inside 2h, not itself) in one group, block by block.
+impl Work {
+    /// Boxed: about 45 KB, too much for a rayon worker's stack frame.
+    fn new() -> Box<Work> {
+        let z = [0.0f32; BATCH];
+        Box::new(Work {
+            b: Batch::new(),
+            mass: z,
+            same: z,
+            shm: z,
+            hk: z,
+            hty: z,
+            hm: z,
+            hn: z,
+            eta: z,
+            dmag: z,
+            tau: [z; 6],
+            fac: z,
+            irr: z,
+            drfr: z,
+            ace: [z; 3],
+            ar: z,
+            delta: z,
+            visc: z,
+            sh: [z; 4],
+            grad: [z; 6],
+        })
+    }
+
+    /// Gathers the batch's fields and the neighbours' phase data (`BOUND`: a boundary group,
+    /// whose particles take a's phase and MassBound). Returns the last slot the shifting rule
+    /// skips, whose x sum drops what came before it (as DualSPHysics codes it).
+    #[inline(always)]
+    fn gather<const D3: bool, const BOUND: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot) -> Option<usize> {
+        let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
+        self.b.gather::<D3>(&g.vx, vys, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
+        let (n, np) = (self.b.s.n, self.b.padded().min(BATCH));
+        let pha = &nc.phases[me.phase as usize];
+        let mut last_skip = None;
+        for k in 0..np {
+            let (ph, mass, same, shm) = if k >= n {
+                (pha, 0.0, 0.0, 0.0)
+            } else if BOUND {
+                (pha, nc.mass_bound, 0.0, 1.0)
+            } else {
+                let pb = g.phase[self.b.s.j[k] as usize];
+                let ph = &nc.phases[pb as usize];
+                // A lighter phase does not pull a heavier particle.
+                let skip = pb != me.phase && pha.mass > ph.mass;
+                if skip {
+                    last_skip = Some(k);
+                }
+                (ph, ph.mass, (pb == me.phase) as u8 as f32, (!skip) as u8 as f32)
+            };
+            (self.mass[k], self.same[k], self.shm[k]) = (mass, same, shm);
+            (self.hk[k], self.hty[k], self.hm[k], self.hn[k]) = (ph.hbp.k, ph.hbp.tau_y, ph.hbp.m, ph.hbp.n);
+        }
+        last_skip
+    }
+}
+
+/// What a pass does with each full batch of real neighbours in group `g` (`BOUND`: a
+/// boundary group); empties the batch. A trait so each group gets its own inlined copy with
+/// `BOUND` a constant.
+trait Flush {
+    fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot);
+}
+
+/// Visits the real neighbours of `me` in one group batch by batch: the distance pre-pass
+/// per block of candidates, and a flush each time the batch fills and at the end.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn scan<const D3: bool, const BOUND: bool, V: Visit>(
-    v: &V,
-    ks2: f32,
-    sp: &super::cells::Spans,
-    me: &Me,
-    g: &Hot,
-    begin: &[u32],
-    near: &mut Near,
-    acc: &mut Acc,
-) {
+fn group<const D3: bool, const BOUND: bool, F: Flush>(f: &F, ks2: f32, sp: &Spans, me: &Me, g: &Hot, begin: &[u32], w: &mut Work, acc: &mut Acc) {
     if g.is_empty() {
         return;
     }
@@ -207,47 +259,26 @@ fn scan<const D3: bool, const BOUND: bool, V: Visit>(
         let mut b0 = lo;
         while b0 < hi {
             let b1 = (b0 + BLOCK).min(hi);
-            let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
-            near.fill::<D3>(me.x, me.y, me.z, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
-            acc.real += near.n as u32;
-            for k in 0..near.n {
-                let dy = if D3 { near.dy[k] } else { 0.0 };
-                v.pair::<BOUND>(
-                    acc,
-                    g,
-                    b0 + near.j[k] as usize,
-                    near.dx[k],
-                    dy,
-                    near.dz[k],
-                    near.rr2[k],
-                );
+            if w.b.full() {
+                f.flush::<BOUND>(w, acc, g);
             }
+            let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
+            w.b.s.append::<D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
             b0 = b1;
         }
     });
+    f.flush::<BOUND>(w, acc, g);
 }
 
 /// Visits every real neighbour of `me`: fluid, boundary, then the periodic copies of both.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn neighbours<const D3: bool, V: Visit>(
-    v: &V,
-    ks2: f32,
-    grid: &Grid,
-    me: &Me,
-    fl: &Hot,
-    fbegin: &[u32],
-    bd: &Hot,
-    bbegin: &[u32],
-    gh: &GhostGroups,
-    near: &mut Near,
-    acc: &mut Acc,
-) {
+fn neighbours<const D3: bool, F: Flush>(f: &F, ks2: f32, grid: &Grid, me: &Me, fl: &Hot, fbegin: &[u32], bd: &Hot, bbegin: &[u32], gh: &GhostGroups, w: &mut Work, acc: &mut Acc) {
     let sp = grid.spans([me.x, me.y, me.z], ks2.sqrt());
-    scan::<D3, false, V>(v, ks2, &sp, me, fl, fbegin, near, acc);
-    scan::<D3, true, V>(v, ks2, &sp, me, bd, bbegin, near, acc);
-    scan::<D3, false, V>(v, ks2, &sp, me, &gh.fluid.hot, &gh.fluid.begin, near, acc);
-    scan::<D3, true, V>(v, ks2, &sp, me, &gh.bound.hot, &gh.bound.begin, near, acc);
+    group::<D3, false, F>(f, ks2, &sp, me, fl, fbegin, w, acc);
+    group::<D3, true, F>(f, ks2, &sp, me, bd, bbegin, w, acc);
+    group::<D3, false, F>(f, ks2, &sp, me, &gh.fluid.hot, &gh.fluid.begin, w, acc);
+    group::<D3, true, F>(f, ks2, &sp, me, &gh.bound.hot, &gh.bound.begin, w, acc);
 }
 
 /// τ·fr for a symmetric τ.
@@ -288,57 +319,32 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == n && fl.phase.len() == n);
     assert!(!SPH || out.grad.len() == n);
     let nchunks = n.div_ceil(CHUNK);
-    let grad_c: Vec<&mut [Sym]> = if SPH {
-        out.grad.chunks_mut(CHUNK).collect()
-    } else {
-        (0..nchunks).map(|_| <&mut [Sym]>::default()).collect()
-    };
+    let grad_c: Vec<&mut [Sym]> = if SPH { out.grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
     let shift_on = nc.shift != ShiftMode::None;
     let bound_cancels = matches!(nc.shift, ShiftMode::IgnoreBound | ShiftMode::IgnoreFixed);
+    let pow = nc.phases.iter().any(|p| p.hbp.n != 1.0);
     out.ace
         .par_chunks_mut(CHUNK)
         .zip(out.ar.par_chunks_mut(CHUNK))
         .zip(out.shift.par_chunks_mut(CHUNK))
         .zip(grad_c.into_par_iter())
         .enumerate()
-        .map(|(ci, (((ace_c, ar_c), sh_c), gr_c))| {
+        .map_init(Work::new, |w, (ci, (((ace_c, ar_c), sh_c), gr_c))| {
             let mut counts = Counts::default();
-            let mut near = Near::new();
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
                 let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, CONSTEQ);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
-                let v = Pass1Pair::<D3, SPH, CONSTEQ, K> {
-                    k,
-                    nc,
-                    me,
-                    pha,
-                    shift_on,
-                    bound_cancels,
-                };
-                neighbours::<D3, _>(
-                    &v, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc,
-                );
-                if !D3 {
-                    acc.ace[1] = 0.0;
-                }
+                let f = Pass1::<D3, SPH, CONSTEQ, K> { k, nc, me, pow, shift_on, bound_cancels };
+                neighbours::<D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
                 ace_c[q] = acc.ace;
-                ar_c[q] = acc.ar
-                    + if nc.ddt.active() && !acc.ddt_off {
-                        acc.delta * pha.khc
-                    } else {
-                        0.0
-                    };
+                ar_c[q] = acc.ar + if nc.ddt.active() && !acc.ddt_off { acc.delta * pha.khc } else { 0.0 };
                 if SPH {
                     gr_c[q] = acc.grad;
                 }
                 if shift_on {
-                    sh_c[q] = if acc.sh_cancel {
-                        [0.0, 0.0, 0.0, f32::MAX]
-                    } else {
-                        acc.sh
-                    };
+                    sh_c[q] = if acc.sh_cancel { [0.0, 0.0, 0.0, f32::MAX] } else { acc.sh };
                 }
                 counts.visc_max = counts.visc_max.max(acc.visc);
                 counts.eta_max = counts.eta_max.max(acc.eta_max);
@@ -348,6 +354,174 @@ pub fn pass1<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
             counts
         })
         .reduce(Counts::default, Counts::merge)
+}
+
+/// Pass 1's work on a batch.
+struct Pass1<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> {
+    k: &'a K,
+    nc: &'a NnConsts,
+    me: Me,
+    /// Some phase has n ≠ 1 (else the law needs no powf).
+    pow: bool,
+    shift_on: bool,
+    bound_cancels: bool,
+}
+
+/// Density diffusion of every slot (0 between phases and in padding).
+#[inline(always)]
+fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
+    for s in 0..np {
+        w.delta[s] = t.pair(rho_a, w.b.rho[s], w.b.irho[s], w.b.s.dz[s], w.irr[s], w.drfr[s], w.mass[s]) * w.same[s];
+    }
+}
+
+/// FDA: η of every slot from its |D| (or γ̇), with the law of the neighbour's phase and
+/// τ_max, Bi of a's (`own`).
+#[inline(always)]
+fn eta_slots<const PUBLISHED: bool, const POW: bool>(w: &mut Work, own: &Hbp32, np: usize) {
+    for s in 0..np {
+        w.eta[s] = if PUBLISHED {
+            let (plastic, power) = rheology::published_law::<POW>(w.dmag[s], w.hk[s], w.hty[s], w.hm[s], w.hn[s]);
+            plastic + power
+        } else {
+            rheology::dsph_law::<POW>(w.dmag[s], w.hk[s], w.hty[s], w.hm[s], w.hn[s], own.tau_max, own.bi_multi)
+        };
+    }
+}
+
+impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for Pass1<'_, D3, SPH, CONSTEQ, K> {
+    #[inline(always)]
+    fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot) {
+        let n = w.b.s.n;
+        if n == 0 {
+            return;
+        }
+        let (k, nc, me) = (self.k, self.nc, &self.me);
+        acc.real += n as u32;
+        let ddt_on = nc.ddt.active();
+        if ddt_on && BOUND && nc.ddt.bound_switches_off() {
+            acc.ddt_off = true;
+        }
+        let sh_on = self.shift_on && !(BOUND && self.bound_cancels);
+        if self.shift_on && !sh_on {
+            acc.sh_cancel = true;
+        }
+        let last_skip = w.gather::<D3, BOUND, K>(nc, me, g);
+        let np = w.b.padded().min(BATCH);
+        // The terms that do not need η, branch-free over the slots (padding gives F = 0).
+        for s in 0..np {
+            let b = &w.b;
+            let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
+            let dy = if D3 { b.s.dy[s] } else { 0.0 };
+            let fac = if s < n { k.fac(rr2) } else { 0.0 };
+            let fr = [fac * dx, fac * dy, fac * dz];
+            let (mass, irho_b) = (w.mass[s], b.irho[s]);
+            let irr = 1.0 / (rr2 + nc.eta2);
+            let mut prs = (me.press + b.press[s]) * (me.irho * irho_b);
+            if K::TENSILE {
+                prs += k.tensil_f(rr2) * (me.tens + b.tens[s]);
+            }
+            let p_vpm = -prs * mass;
+            let dv = [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]];
+            w.ar[s] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
+            let drfr = fac * rr2;
+            (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
+            if sh_on {
+                let mut sh = [0.0f32; 4];
+                shifting::add_pair(&mut sh, mass * w.shm[s], irho_b, fr, drfr);
+                for q in 0..4 {
+                    w.sh[q][s] = sh[q];
+                }
+            }
+            let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
+            w.visc[s] = dot * irr;
+            // No slip at a boundary neighbour: the wall mirrors the velocity.
+            let dvv = if BOUND { [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]] } else { dv };
+            if SPH {
+                let mut gr = [0.0f32; 6];
+                velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
+                for q in 0..6 {
+                    w.grad[q][s] = gr[q];
+                }
+            } else {
+                let d = velgrad::fda_strain(dvv, [dx, dy, dz], rr2);
+                // FDA: |D| = |II_D| (sic), or γ̇ for the published law.
+                w.dmag[s] = if nc.published { velgrad::shear_rate(&d) } else { velgrad::second_invariant(&d).abs() };
+            }
+            for q in 0..3 {
+                w.ace[q][s] = p_vpm * fr[q];
+            }
+        }
+        if ddt_on && !BOUND {
+            match &nc.ddt {
+                NnDdt::None => {}
+                NnDdt::Molteni(t) => ddt_slots(t, me.rho, w, np),
+                NnDdt::Fourtakas(t) => ddt_slots(t, me.rho, w, np),
+                NnDdt::FourtakasFull(t) => ddt_slots(t, me.rho, w, np),
+            }
+        }
+        if !SPH {
+            let own = &nc.phases[me.phase as usize].hbp;
+            match (nc.published, self.pow) {
+                (true, true) => eta_slots::<true, true>(w, own, np),
+                (true, false) => eta_slots::<true, false>(w, own, np),
+                (false, true) => eta_slots::<false, true>(w, own, np),
+                (false, false) => eta_slots::<false, false>(w, own, np),
+            }
+            for s in 0..np {
+                let b = &w.b;
+                let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
+                let dy = if D3 { b.s.dy[s] } else { 0.0 };
+                let dvv = if BOUND {
+                    [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
+                } else {
+                    [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]]
+                };
+                let (eta, mass, irho_b) = (w.eta[s], w.mass[s], b.irho[s]);
+                let a = if CONSTEQ {
+                    let fac = w.fac[s];
+                    let t = tau_dot(&velgrad::fda_strain(dvv, [dx, dy, dz], rr2), [fac * dx, fac * dy, fac * dz]);
+                    let c = 2.0 * eta * mass * irho_b;
+                    [c * t[0], c * t[1], c * t[2]]
+                } else {
+                    let vtemp = mass * 2.0 * eta * w.irr[s] * irho_b * w.drfr[s];
+                    [vtemp * dvv[0], vtemp * dvv[1], vtemp * dvv[2]]
+                };
+                for q in 0..3 {
+                    w.ace[q][s] += a[q];
+                }
+            }
+            // The largest η of the real pairs (padding is at |D| = 0, the law's largest).
+            w.eta[n..np].fill(0.0);
+            acc.eta_max = acc.eta_max.max(lane_max(&w.eta, np));
+        }
+        acc.ace[0] += lane_sum(&w.ace[0], np);
+        if D3 {
+            acc.ace[1] += lane_sum(&w.ace[1], np);
+        }
+        acc.ace[2] += lane_sum(&w.ace[2], np);
+        acc.ar += lane_sum(&w.ar, np);
+        if ddt_on && !BOUND {
+            acc.delta += lane_sum(&w.delta, np);
+        }
+        acc.visc = acc.visc.max(lane_max(&w.visc, np));
+        if sh_on {
+            // As coded in DualSPHysics, a skipped pair drops the x sum so far.
+            if let Some(l) = last_skip {
+                acc.sh[0] = 0.0;
+                w.sh[0][..=l].fill(0.0);
+            }
+            for q in 0..4 {
+                acc.sh[q] += lane_sum(&w.sh[q], np);
+            }
+        }
+        if SPH {
+            for q in 0..6 {
+                acc.grad[q] += lane_sum(&w.grad[q], np);
+            }
+        }
+        w.b.s.n = 0;
+    }
 }
 
 /// SPH path, between the passes: D_a from the gradient sums, η_a with the particle's own
@@ -430,195 +604,106 @@ pub fn pass2<const D3: bool, const CONSTEQ: bool, K: Kernel>(
     ace: &mut [[f32; 3]],
 ) {
     assert!(ace.len() == fl.len());
-    ace.par_chunks_mut(CHUNK)
-        .enumerate()
-        .for_each(|(ci, ace_c)| {
-            let mut near = Near::new();
-            for q in 0..ace_c.len() {
-                let i = ci * CHUNK + q;
-                let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, CONSTEQ || nc.split);
-                let mut acc = Acc::default();
-                let v = Pass2Pair::<D3, CONSTEQ, K> { k, nc, me };
-                neighbours::<D3, _>(
-                    &v, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, &mut near, &mut acc,
-                );
-                let a = &mut ace_c[q];
-                a[0] += acc.ace[0];
-                if D3 {
-                    a[1] += acc.ace[1];
-                }
-                a[2] += acc.ace[2];
-            }
-        });
-}
-
-/// Pass 1's work on one pair.
-struct Pass1Pair<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> {
-    k: &'a K,
-    nc: &'a NnConsts,
-    me: Me,
-    pha: &'a PhaseHot,
-    shift_on: bool,
-    bound_cancels: bool,
-}
-
-impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Visit
-    for Pass1Pair<'_, D3, SPH, CONSTEQ, K>
-{
-    #[inline(always)]
-    fn pair<const BOUND: bool>(
-        &self,
-        acc: &mut Acc,
-        g: &Hot,
-        j: usize,
-        dx: f32,
-        dy: f32,
-        dz: f32,
-        rr2: f32,
-    ) {
-        let (k, nc, me, pha, shift_on, bound_cancels) = (
-            self.k,
-            self.nc,
-            &self.me,
-            self.pha,
-            self.shift_on,
-            self.bound_cancels,
-        );
-        let bound = BOUND;
-        let pb = if bound { me.phase } else { g.phase[j] };
-        let phb = &nc.phases[pb as usize];
-        let mass = if bound { nc.mass_bound } else { phb.mass };
-        let fac = k.fac(rr2);
-        let fr = [fac * dx, fac * dy, fac * dz];
-        let (rho_b, irho_b) = (g.rho[j], g.irho[j]);
-        let irr = 1.0 / (rr2 + nc.eta2);
-        let mut prs = (me.press + g.press[j]) * (me.irho * irho_b);
-        if K::TENSILE {
-            prs += k.tensil_f(rr2) * (me.tens + g.tens[j]);
-        }
-        let p_vpm = -prs * mass;
-        acc.ace[0] += p_vpm * fr[0];
-        acc.ace[1] += p_vpm * fr[1];
-        acc.ace[2] += p_vpm * fr[2];
-        let dv = [
-            me.v[0] - g.vx[j],
-            if D3 { me.v[1] - g.vy[j] } else { 0.0 },
-            me.v[2] - g.vz[j],
-        ];
-        acc.ar += mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
-        let drfr = fac * rr2;
-        if nc.ddt.active() {
-            if bound {
-                if nc.ddt.bound_switches_off() {
-                    acc.ddt_off = true;
-                }
-            } else if pb == me.phase {
-                acc.delta += nc.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
-            }
-        }
-        if shift_on && !acc.sh_cancel {
-            if bound && bound_cancels {
-                acc.sh_cancel = true;
-            } else if !bound && pb != me.phase && pha.mass > phb.mass {
-                // A lighter phase does not pull a heavier particle; as coded, the x
-                // sum so far is dropped too.
-                acc.sh[0] = 0.0;
+    let stress = CONSTEQ || nc.split;
+    ace.par_chunks_mut(CHUNK).enumerate().for_each_init(Work::new, |w, (ci, ace_c)| {
+        for q in 0..ace_c.len() {
+            let i = ci * CHUNK + q;
+            let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, stress);
+            let mut acc = Acc::default();
+            if stress {
+                let f = Pass2::<D3, CONSTEQ, true, K> { k, nc, me };
+                neighbours::<D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
             } else {
-                shifting::add_pair(&mut acc.sh, mass, irho_b, fr, drfr);
+                let f = Pass2::<D3, CONSTEQ, false, K> { k, nc, me };
+                neighbours::<D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
             }
-        }
-        let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
-        acc.visc = acc.visc.max(dot * irr);
-        // No slip at a boundary neighbour: the wall mirrors the velocity.
-        let dvv = if bound {
-            [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
-        } else {
-            dv
-        };
-        if SPH {
-            velgrad::sph_grad_pair(&mut acc.grad, mass * irho_b, dvv, fr);
-        } else {
-            let d = velgrad::fda_strain(dvv, [dx, dy, dz], rr2);
-            let eta = nc.eta(&d, &phb.hbp, &pha.hbp, true);
-            acc.eta_max = acc.eta_max.max(eta);
-            if CONSTEQ {
-                let t = tau_dot(&d, fr);
-                let c = 2.0 * eta * mass * irho_b;
-                acc.ace[0] += c * t[0];
-                acc.ace[1] += c * t[1];
-                acc.ace[2] += c * t[2];
-            } else {
-                let vtemp = mass * 2.0 * eta * irr * irho_b * drfr;
-                acc.ace[0] += vtemp * dvv[0];
-                acc.ace[1] += vtemp * dvv[1];
-                acc.ace[2] += vtemp * dvv[2];
+            let a = &mut ace_c[q];
+            a[0] += acc.ace[0];
+            if D3 {
+                a[1] += acc.ace[1];
             }
+            a[2] += acc.ace[2];
         }
-    }
+    });
 }
 
-/// Pass 2's work on one pair.
-struct Pass2Pair<'a, const D3: bool, const CONSTEQ: bool, K: Kernel> {
+/// Pass 2's work on a batch; `STRESS`: a divergence of τ (ViscoTreatment 3, or the split
+/// plastic part).
+struct Pass2<'a, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> {
     k: &'a K,
     nc: &'a NnConsts,
     me: Me,
 }
 
-impl<const D3: bool, const CONSTEQ: bool, K: Kernel> Visit for Pass2Pair<'_, D3, CONSTEQ, K> {
+impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush for Pass2<'_, D3, CONSTEQ, STRESS, K> {
     #[inline(always)]
-    fn pair<const BOUND: bool>(
-        &self,
-        acc: &mut Acc,
-        g: &Hot,
-        j: usize,
-        dx: f32,
-        dy: f32,
-        dz: f32,
-        rr2: f32,
-    ) {
+    fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot) {
+        let n = w.b.s.n;
+        if n == 0 {
+            return;
+        }
         let (k, nc, me) = (self.k, self.nc, &self.me);
-        let bound = BOUND;
-        let mass = if bound {
-            nc.mass_bound
-        } else {
-            nc.phases[g.phase[j] as usize].mass
-        };
-        let fac = k.fac(rr2);
-        let fr = [fac * dx, fac * dy, fac * dz];
-        let irho_b = g.irho[j];
-        if CONSTEQ || nc.split {
-            let tb = if bound { me.tau } else { g.tau[j] };
-            let ts: Sym = std::array::from_fn(|c| me.tau[c] + tb[c]);
-            let t = tau_dot(&ts, fr);
-            let c = mass * irho_b;
-            acc.ace[0] += c * t[0];
-            acc.ace[1] += c * t[1];
-            acc.ace[2] += c * t[2];
-        }
-        if !CONSTEQ {
-            let dvv = if bound {
-                [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
+        let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
+        w.b.gather_vel::<D3>(&g.vx, vys, &g.vz, &g.irho, nc.ks2);
+        let np = w.b.padded().min(BATCH);
+        // The neighbour's mass, η and τ (a's own for a boundary neighbour, as DualSPHysics
+        // codes it); padding gets mass 0 and a finite η.
+        for s in 0..np {
+            let (mass, eta, tau) = if s >= n {
+                (0.0, 1.0, [0.0; 6])
+            } else if BOUND {
+                (nc.mass_bound, me.eta, me.tau)
             } else {
-                [
-                    me.v[0] - g.vx[j],
-                    if D3 { me.v[1] - g.vy[j] } else { 0.0 },
-                    me.v[2] - g.vz[j],
-                ]
+                let j = w.b.s.j[s] as usize;
+                (nc.phases[g.phase[j] as usize].mass, if CONSTEQ { 0.0 } else { g.eta[j] }, if STRESS { g.tau[j] } else { [0.0; 6] })
             };
-            let eb = if bound { me.eta } else { g.eta[j] };
-            // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
-            // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
-            // yield surface η changes by orders of magnitude within a kernel, and the
-            // shear stress, continuous there, sees the layers in series.
-            let esum = if nc.published {
-                4.0 * me.eta * eb / (me.eta + eb)
-            } else {
-                me.eta + eb
-            };
-            let vtemp = mass * esum / (rr2 + nc.eta2) * irho_b * (fac * rr2);
-            acc.ace[0] += vtemp * dvv[0];
-            acc.ace[1] += vtemp * dvv[1];
-            acc.ace[2] += vtemp * dvv[2];
+            (w.mass[s], w.eta[s]) = (mass, eta);
+            if STRESS {
+                for c in 0..6 {
+                    w.tau[c][s] = tau[c];
+                }
+            }
         }
+        for s in 0..np {
+            let b = &w.b;
+            let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
+            let dy = if D3 { b.s.dy[s] } else { 0.0 };
+            let fac = if s < n { k.fac(rr2) } else { 0.0 };
+            let fr = [fac * dx, fac * dy, fac * dz];
+            let (mass, irho_b) = (w.mass[s], b.irho[s]);
+            let mut a = [0.0f32; 3];
+            if STRESS {
+                let ts: Sym = std::array::from_fn(|c| me.tau[c] + w.tau[c][s]);
+                let t = tau_dot(&ts, fr);
+                let c = mass * irho_b;
+                a = [c * t[0], c * t[1], c * t[2]];
+            }
+            if !CONSTEQ {
+                let dvv = if BOUND {
+                    [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
+                } else {
+                    [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]]
+                };
+                let eb = w.eta[s];
+                // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
+                // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
+                // yield surface η changes by orders of magnitude within a kernel, and the
+                // shear stress, continuous there, sees the layers in series.
+                let esum = if nc.published { 4.0 * me.eta * eb / (me.eta + eb) } else { me.eta + eb };
+                let vtemp = mass * esum / (rr2 + nc.eta2) * irho_b * (fac * rr2);
+                for q in 0..3 {
+                    a[q] += vtemp * dvv[q];
+                }
+            }
+            for q in 0..3 {
+                w.ace[q][s] = a[q];
+            }
+        }
+        acc.ace[0] += lane_sum(&w.ace[0], np);
+        if D3 {
+            acc.ace[1] += lane_sum(&w.ace[1], np);
+        }
+        acc.ace[2] += lane_sum(&w.ace[2], np);
+        w.b.s.n = 0;
     }
 }

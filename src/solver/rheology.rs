@@ -43,6 +43,7 @@
 
 use anyhow::{bail, Result};
 
+use super::vmath;
 use crate::case::special::Phase;
 
 /// DualSPHysics' ALMOSTZERO, the floor of |D|.
@@ -129,61 +130,19 @@ pub struct Hbp32 {
     pub n: f32,
     pub tau_max: f32,
     pub bi_multi: f32,
-    /// τ_y = 0, n = 1, no τ_max: both laws give η = K exactly, with no exp or powf.
-    pub newtonian: bool,
 }
 
 impl Hbp32 {
     pub fn new(p: &HbpParams) -> Hbp32 {
-        Hbp32 {
-            k: p.k as f32,
-            tau_y: p.tau_y as f32,
-            m: p.m as f32,
-            n: p.n as f32,
-            tau_max: p.tau_max as f32,
-            bi_multi: p.bi_multi as f32,
-            newtonian: p.tau_y == 0.0 && p.n == 1.0 && p.tau_max == 0.0,
-        }
-    }
-
-    /// K·x^(n−1); n = 1 (Newtonian and Bingham) costs no powf.
-    #[inline(always)]
-    fn power_law(&self, x: f32) -> f32 {
-        if self.n == 1.0 {
-            self.k
-        } else {
-            self.k * x.powf(self.n - 1.0)
-        }
+        Hbp32 { k: p.k as f32, tau_y: p.tau_y as f32, m: p.m as f32, n: p.n as f32, tau_max: p.tau_max as f32, bi_multi: p.bi_multi as f32 }
     }
 
     /// DualSPHysics' `GetEta_Effective` with K, τ_y, m, n of `self` (the neighbour's phase on
     /// the FDA path) and τ_max, Bi of `own` (particle a's phase), as the code mixes them.
     #[inline(always)]
     pub fn eta_dsph(&self, d: f32, own: &Hbp32) -> f32 {
-        const FLOOR: f32 = 1e-18;
-        if self.newtonian && own.tau_max == 0.0 {
-            return self.k;
-        }
-        let d = d.max(FLOOR);
-        let at_floor = d == FLOOR;
-        let has_max = own.tau_max != 0.0;
-        let bi_reg = has_max && d <= own.tau_max / (2.0 * own.bi_multi * self.k);
-        let mu_y = if bi_reg {
-            own.bi_multi * self.k
-        } else {
-            (if has_max { own.tau_max } else { self.tau_y }) / (2.0 * d)
-        };
-        let mu_pap = mu_y * (1.0 - (-self.m * d).exp());
-        let cap = mu_pap > self.m * self.tau_y || at_floor;
-        let term1 = if has_max {
-            mu_y
-        } else if cap {
-            self.m * self.tau_y
-        } else {
-            mu_pap
-        };
-        let term2 = if bi_reg || cap { self.k } else { self.power_law(d) };
-        term1 + term2
+        let f = if self.n == 1.0 { dsph_law::<false> } else { dsph_law::<true> };
+        f(d, self.k, self.tau_y, self.m, self.n, own.tau_max, own.bi_multi)
     }
 
     /// The published law at shear rate `gd` = sqrt(2 D:D) (floored as in [`eta_published`]).
@@ -197,12 +156,41 @@ impl Hbp32 {
     /// the power-law Kγ̇^(n−1).
     #[inline(always)]
     pub fn published_parts(&self, gd: f32) -> (f32, f32) {
-        if self.newtonian {
-            return (0.0, self.k);
-        }
-        let g = gd.max(GAMMA_DOT_FLOOR as f32);
-        (self.tau_y * -(-self.m * g).exp_m1() / g, self.power_law(g))
+        let f = if self.n == 1.0 { published_law::<false> } else { published_law::<true> };
+        f(gd, self.k, self.tau_y, self.m, self.n)
     }
+}
+
+/// [`eta_dualsphysics`] in f32 without branches or calls, so a loop over neighbour slots
+/// with per-slot parameters vectorises; `POW` = false when n = 1 (K·|D|⁰ = K with no ln and
+/// exp). τ_y = 0, n = 1, τ_max = 0 gives K exactly.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn dsph_law<const POW: bool>(d: f32, k: f32, tau_y: f32, m: f32, n: f32, tau_max: f32, bi_multi: f32) -> f32 {
+    const FLOOR: f32 = ALMOSTZERO as f32;
+    let d = d.max(FLOOR);
+    let at_floor = d == FLOOR;
+    let has_max = tau_max != 0.0;
+    let bi_reg = has_max && d <= tau_max / (2.0 * bi_multi * k);
+    let mu_y = if bi_reg { bi_multi * k } else { (if has_max { tau_max } else { tau_y }) / (2.0 * d) };
+    let mu_pap = mu_y * (1.0 - vmath::exp(-m * d));
+    let cap = mu_pap > m * tau_y || at_floor;
+    let term1 = if has_max {
+        mu_y
+    } else if cap {
+        m * tau_y
+    } else {
+        mu_pap
+    };
+    let term2 = if POW && !(bi_reg || cap) { k * vmath::powf(d, n - 1.0) } else { k };
+    term1 + term2
+}
+
+/// [`eta_published`]'s two terms (plastic, power law) in f32, branch-free as [`dsph_law`].
+#[inline(always)]
+pub fn published_law<const POW: bool>(gd: f32, k: f32, tau_y: f32, m: f32, n: f32) -> (f32, f32) {
+    let g = gd.max(GAMMA_DOT_FLOOR as f32);
+    (tau_y * -vmath::expm1(-m * g) / g, if POW { k * vmath::powf(g, n - 1.0) } else { k })
 }
 
 /// Parameters that make [`eta_dualsphysics`] on the SPH gradient path (|D| = γ̇/2) equal the
