@@ -208,10 +208,11 @@ impl Work {
     }
 
     /// Gathers the batch's fields and the neighbours' phase data (`BOUND`: a boundary group,
-    /// whose particles take a's phase and MassBound). Returns the last slot the shifting rule
-    /// skips, whose x sum drops what came before it (as DualSPHysics codes it).
+    /// whose particles take a's phase and MassBound; `LAW`: also the law of each neighbour's
+    /// phase). Returns the last slot the shifting rule skips, whose x sum drops what came
+    /// before it (as DualSPHysics codes it).
     #[inline(always)]
-    fn gather<const D3: bool, const BOUND: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot) -> Option<usize> {
+    fn gather<const D3: bool, const BOUND: bool, const LAW: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot) -> Option<usize> {
         let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
         self.b.gather::<D3>(&g.vx, vys, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
         let (n, np) = (self.b.s.n, self.b.padded().min(BATCH));
@@ -233,7 +234,9 @@ impl Work {
                 (ph, ph.mass, (pb == me.phase) as u8 as f32, (!skip) as u8 as f32)
             };
             (self.mass[k], self.same[k], self.shm[k]) = (mass, same, shm);
-            (self.hk[k], self.hty[k], self.hm[k], self.hn[k]) = (ph.hbp.k, ph.hbp.tau_y, ph.hbp.m, ph.hbp.n);
+            if LAW {
+                (self.hk[k], self.hty[k], self.hm[k], self.hn[k]) = (ph.hbp.k, ph.hbp.tau_y, ph.hbp.m, ph.hbp.n);
+            }
         }
         last_skip
     }
@@ -370,6 +373,7 @@ struct Pass1<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel
 /// Density diffusion of every slot (0 between phases and in padding).
 #[inline(always)]
 fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
+    let np = np.min(BATCH);
     for s in 0..np {
         w.delta[s] = t.pair(rho_a, w.b.rho[s], w.b.irho[s], w.b.s.dz[s], w.irr[s], w.drfr[s], w.mass[s]) * w.same[s];
     }
@@ -379,6 +383,7 @@ fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
 /// τ_max, Bi of a's (`own`).
 #[inline(always)]
 fn eta_slots<const PUBLISHED: bool, const POW: bool>(w: &mut Work, own: &Hbp32, np: usize) {
+    let np = np.min(BATCH);
     for s in 0..np {
         w.eta[s] = if PUBLISHED {
             let (plastic, power) = rheology::published_law::<POW>(w.dmag[s], w.hk[s], w.hty[s], w.hm[s], w.hn[s]);
@@ -406,7 +411,7 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
         if self.shift_on && !sh_on {
             acc.sh_cancel = true;
         }
-        let last_skip = w.gather::<D3, BOUND, K>(nc, me, g);
+        let last_skip = if SPH { w.gather::<D3, BOUND, false, K>(nc, me, g) } else { w.gather::<D3, BOUND, true, K>(nc, me, g) };
         let np = w.b.padded().min(BATCH);
         // The terms that do not need η, branch-free over the slots (padding gives F = 0).
         for s in 0..np {

@@ -16,13 +16,18 @@ const LN2_LO: f32 = -2.121_944_4e-4;
 /// e^x for x in about [−87, 88] (clamped there: e^−87 ≈ 1.6e−38, still normal).
 #[inline(always)]
 pub fn exp(x: f32) -> f32 {
+    // 1.5·2^23: adding it rounds x·log2(e) to an integer n held in the low mantissa bits, so
+    // n and 2^n come from bit operations (no float-to-int conversion, which keeps loops
+    // scalar).
+    const SHIFT: f32 = 12_582_912.0;
     let x = x.clamp(-87.0, 88.0);
-    let n = (x * LOG2E + 0.5).floor();
+    let t = x * LOG2E + SHIFT;
+    let n = t - SHIFT;
     let r = (x - n * LN2_HI) - n * LN2_LO;
     let p = ((((1.987_569_1e-4 * r + 1.398_199_9e-3) * r + 8.333_452e-3) * r + 4.166_579_6e-2) * r + 1.666_666_5e-1) * r + 5.000_000_1e-1;
     let e = p * (r * r) + r + 1.0;
     // 2^n from its bits; n ∈ [−126, 127] after the clamp.
-    e * f32::from_bits(((n as i32 + 127) as u32) << 23)
+    e * f32::from_bits((t.to_bits().wrapping_sub(SHIFT.to_bits()).wrapping_add(127)) << 23)
 }
 
 /// e^x − 1, accurate near 0 (a series there, e^x − 1 beyond |x| = 0.5 where it loses
