@@ -17,9 +17,14 @@
 //! viscous term, and on the SPH path η_b = η_a, τ_b = τ_a — all as DualSPHysics codes them.
 //!
 //! Only scenes with `<nnphases>` run this; the Newtonian loop (`forces.rs`) has none of it.
-//! Monomorphised over dimension, kernel, gradient path and viscous treatment; the DDT and
-//! shifting variants are loop-invariant branches here (predicted perfectly), which keeps the
-//! number of instances at 24 instead of 288 while the effective viscosity dominates the cost.
+//! Both passes run on the batched neighbour loop of [`super::batch`]: a particle's real
+//! neighbours in one group are gathered into slots, with what depends on the neighbour's
+//! phase (mass, whether it shares a's phase, its law), and the pair terms are branch-free
+//! maps over the slots that vectorise, the law included ([`super::vmath`] gives it an exp
+//! and ln without calls). Monomorphised over dimension, kernel, gradient path and viscous
+//! treatment; the DDT variant and the law (DualSPHysics' or the published, with or without
+//! the power law) pick one of a few small slot loops per batch, which keeps the number of
+//! instances of the big loop at 16 per pass.
 
 use rayon::prelude::*;
 
@@ -168,9 +173,12 @@ struct Work {
     dmag: [f32; BATCH],
     /// Pass 2: τ_b.
     tau: [[f32; BATCH]; 6],
+    /// Pass 1: the kernel factor F, 1/(r²+η_ε²) and F·r² of each slot, for the slot loops
+    /// after the main one.
     fac: [f32; BATCH],
     irr: [f32; BATCH],
     drfr: [f32; BATCH],
+    /// Per-slot results.
     ace: [[f32; BATCH]; 3],
     ar: [f32; BATCH],
     delta: [f32; BATCH],
@@ -373,6 +381,8 @@ struct Pass1<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel
 /// Density diffusion of every slot (0 between phases and in padding).
 #[inline(always)]
 fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
+    // Bounded by BATCH so the bounds checks go: with them the loop vectorises but keeps its
+    // last eight slots scalar, which was most of its time.
     let np = np.min(BATCH);
     for s in 0..np {
         w.delta[s] = t.pair(rho_a, w.b.rho[s], w.b.irho[s], w.b.s.dz[s], w.irr[s], w.drfr[s], w.mass[s]) * w.same[s];
@@ -383,7 +393,7 @@ fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
 /// τ_max, Bi of a's (`own`).
 #[inline(always)]
 fn eta_slots<const PUBLISHED: bool, const POW: bool>(w: &mut Work, own: &Hbp32, np: usize) {
-    let np = np.min(BATCH);
+    let np = np.min(BATCH); // as in ddt_slots
     for s in 0..np {
         w.eta[s] = if PUBLISHED {
             let (plastic, power) = rheology::published_law::<POW>(w.dmag[s], w.hk[s], w.hty[s], w.hm[s], w.hn[s]);

@@ -141,8 +141,12 @@ impl Hbp32 {
     /// the FDA path) and τ_max, Bi of `own` (particle a's phase), as the code mixes them.
     #[inline(always)]
     pub fn eta_dsph(&self, d: f32, own: &Hbp32) -> f32 {
-        let f = if self.n == 1.0 { dsph_law::<false> } else { dsph_law::<true> };
-        f(d, self.k, self.tau_y, self.m, self.n, own.tau_max, own.bi_multi)
+        let (k, ty, m, n, tm, bi) = (self.k, self.tau_y, self.m, self.n, own.tau_max, own.bi_multi);
+        if n == 1.0 {
+            dsph_law::<false>(d, k, ty, m, n, tm, bi)
+        } else {
+            dsph_law::<true>(d, k, ty, m, n, tm, bi)
+        }
     }
 
     /// The published law at shear rate `gd` = sqrt(2 D:D) (floored as in [`eta_published`]).
@@ -156,8 +160,11 @@ impl Hbp32 {
     /// the power-law Kγ̇^(n−1).
     #[inline(always)]
     pub fn published_parts(&self, gd: f32) -> (f32, f32) {
-        let f = if self.n == 1.0 { published_law::<false> } else { published_law::<true> };
-        f(gd, self.k, self.tau_y, self.m, self.n)
+        if self.n == 1.0 {
+            published_law::<false>(gd, self.k, self.tau_y, self.m, self.n)
+        } else {
+            published_law::<true>(gd, self.k, self.tau_y, self.m, self.n)
+        }
     }
 }
 
