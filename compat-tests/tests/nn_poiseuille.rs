@@ -349,7 +349,7 @@ fn narrowed(text: &str, len: f64) -> String {
 /// at dp 0.0125. DualSPHysics' form with m = 20000 (the same law on this path) leaves the plug
 /// 88% slow: Morris' term with the whole η, see `particle_eta`.
 #[test]
-#[ignore = "a Bingham channel with m = 10000, 1.6 million steps (about 15 minutes on one thread)"]
+#[ignore = "a Bingham channel with m = 10000, 1.6 million steps (about 12 minutes on one thread)"]
 fn bingham_published_tau004_matches_ideal() {
     let Some(text) = case_text() else { return };
     let e = bingham_run(&narrowed(&text, 0.1), DP, 0.04, 10000.0, HbpLaw::Published, Overrides::default(), 2.5);
