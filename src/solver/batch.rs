@@ -185,32 +185,21 @@ impl Batch {
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn gather<const D3: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], rho: &[f32], irho: &[f32], press: &[f32], tens: &[f32], pad_rr2: f32) {
-        let tensile = !tens.is_empty();
-        for k in 0..self.s.n {
-            let j = self.s.j[k] as usize;
-            self.vx[k] = vx[j];
-            if D3 {
-                self.vy[k] = vy[j];
-            }
-            self.vz[k] = vz[j];
-            self.rho[k] = rho[j];
-            self.irho[k] = irho[j];
-            self.press[k] = press[j];
-            if tensile {
-                self.tens[k] = tens[j];
-            }
-        }
-        for k in self.s.n..self.padded() {
-            (self.s.dx[k], self.s.dy[k], self.s.dz[k], self.s.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
-            (self.vx[k], self.vy[k], self.vz[k]) = (0.0, 0.0, 0.0);
-            (self.rho[k], self.irho[k], self.press[k], self.tens[k]) = (1.0, 1.0, 0.0, 0.0);
-        }
+        self.copy::<D3, true>(vx, vy, vz, rho, irho, press, tens, pad_rr2);
     }
 
     /// [`Batch::gather`] of the velocities and 1/ρ only (density, pressure and the tensile
     /// term are left as they are: a pass that reads them must use `gather`).
     #[inline(always)]
     pub fn gather_vel<const D3: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], irho: &[f32], pad_rr2: f32) {
+        self.copy::<D3, false>(vx, vy, vz, &[], irho, &[], &[], pad_rr2);
+    }
+
+    /// `ALL`: also ρ, p and (`tens` not empty) the tensile term.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn copy<const D3: bool, const ALL: bool>(&mut self, vx: &[f32], vy: &[f32], vz: &[f32], rho: &[f32], irho: &[f32], press: &[f32], tens: &[f32], pad_rr2: f32) {
+        let tensile = ALL && !tens.is_empty();
         for k in 0..self.s.n {
             let j = self.s.j[k] as usize;
             self.vx[k] = vx[j];
@@ -219,11 +208,40 @@ impl Batch {
             }
             self.vz[k] = vz[j];
             self.irho[k] = irho[j];
+            if ALL {
+                self.rho[k] = rho[j];
+                self.press[k] = press[j];
+            }
+            if tensile {
+                self.tens[k] = tens[j];
+            }
         }
         for k in self.s.n..self.padded() {
             (self.s.dx[k], self.s.dy[k], self.s.dz[k], self.s.rr2[k]) = (0.0, 0.0, 0.0, pad_rr2);
             (self.vx[k], self.vy[k], self.vz[k], self.irho[k]) = (0.0, 0.0, 0.0, 1.0);
+            if ALL {
+                (self.rho[k], self.press[k], self.tens[k]) = (1.0, 0.0, 0.0);
+            }
         }
+    }
+}
+
+/// Per-slot results of one batch's physics loop (summed in lanes after it), and the
+/// neighbours' stresses τ_b gathered for it (laminar+SPS, multiphase pass 2).
+pub struct Contrib {
+    pub ace: [[f32; BATCH]; 3],
+    pub ar: [f32; BATCH],
+    pub delta: [f32; BATCH],
+    pub visc: [f32; BATCH],
+    pub sh: [[f32; BATCH]; 4],
+    pub grad: [[f32; BATCH]; 6],
+    pub tau: [[f32; BATCH]; 6],
+}
+
+impl Contrib {
+    pub fn new() -> Contrib {
+        let z = [0.0f32; BATCH];
+        Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] }
     }
 }
 

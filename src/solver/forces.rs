@@ -9,7 +9,7 @@
 
 use rayon::prelude::*;
 
-use super::batch::{lane_max, lane_sum, Batch, BATCH, BLOCK};
+use super::batch::{lane_max, lane_sum, Batch, Contrib, BATCH, BLOCK};
 use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
 use super::kernel::Kernel;
@@ -134,18 +134,6 @@ struct Me {
     tau: Sym,
 }
 
-/// Per-slot results of one batch's physics loop (summed in lanes after it), and the
-/// neighbours' SPS stresses gathered for it.
-struct Contrib {
-    ace: [[f32; BATCH]; 3],
-    ar: [f32; BATCH],
-    delta: [f32; BATCH],
-    visc: [f32; BATCH],
-    sh: [[f32; BATCH]; 4],
-    grad: [[f32; BATCH]; 6],
-    tau: [[f32; BATCH]; 6],
-}
-
 /// Scratch of the pair loop: the neighbour batch and its per-slot results.
 struct Work {
     b: Batch,
@@ -155,8 +143,7 @@ struct Work {
 impl Work {
     /// Boxed: about 40 KB, too much for a rayon worker's stack frame.
     fn new() -> Box<Work> {
-        let z = [0.0f32; BATCH];
-        Box::new(Work { b: Batch::new(), c: Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] } })
+        Box::new(Work { b: Batch::new(), c: Contrib::new() })
     }
 }
 

@@ -28,7 +28,7 @@
 
 use rayon::prelude::*;
 
-use super::batch::{lane_max, lane_sum, Batch, BATCH, BLOCK};
+use super::batch::{lane_max, lane_sum, Batch, Contrib, BATCH, BLOCK};
 use super::cells::{Grid, Spans};
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
 use super::forces::{Counts, GhostGroups, Hot, CHUNK};
@@ -171,20 +171,13 @@ struct Work {
     /// FDA pass 1: η of the pair, and |D| or γ̇ it is taken at; pass 2: η_b.
     eta: [f32; BATCH],
     dmag: [f32; BATCH],
-    /// Pass 2: τ_b.
-    tau: [[f32; BATCH]; 6],
     /// Pass 1: the kernel factor F, 1/(r²+η_ε²) and F·r² of each slot, for the slot loops
     /// after the main one.
     fac: [f32; BATCH],
     irr: [f32; BATCH],
     drfr: [f32; BATCH],
-    /// Per-slot results.
-    ace: [[f32; BATCH]; 3],
-    ar: [f32; BATCH],
-    delta: [f32; BATCH],
-    visc: [f32; BATCH],
-    sh: [[f32; BATCH]; 4],
-    grad: [[f32; BATCH]; 6],
+    /// Per-slot results, and τ_b in pass 2.
+    c: Contrib,
 }
 
 impl Work {
@@ -202,16 +195,10 @@ impl Work {
             hn: z,
             eta: z,
             dmag: z,
-            tau: [z; 6],
             fac: z,
             irr: z,
             drfr: z,
-            ace: [z; 3],
-            ar: z,
-            delta: z,
-            visc: z,
-            sh: [z; 4],
-            grad: [z; 6],
+            c: Contrib::new(),
         })
     }
 
@@ -385,7 +372,7 @@ fn ddt_slots<T: DdtTerm>(t: &T, rho_a: f32, w: &mut Work, np: usize) {
     // last eight slots scalar, which was most of its time.
     let np = np.min(BATCH);
     for s in 0..np {
-        w.delta[s] = t.pair(rho_a, w.b.rho[s], w.b.irho[s], w.b.s.dz[s], w.irr[s], w.drfr[s], w.mass[s]) * w.same[s];
+        w.c.delta[s] = t.pair(rho_a, w.b.rho[s], w.b.irho[s], w.b.s.dz[s], w.irr[s], w.drfr[s], w.mass[s]) * w.same[s];
     }
 }
 
@@ -438,25 +425,25 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
             }
             let p_vpm = -prs * mass;
             let dv = [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]];
-            w.ar[s] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
+            w.c.ar[s] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
             let drfr = fac * rr2;
             (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
             if sh_on {
                 let mut sh = [0.0f32; 4];
                 shifting::add_pair(&mut sh, mass * w.shm[s], irho_b, fr, drfr);
                 for q in 0..4 {
-                    w.sh[q][s] = sh[q];
+                    w.c.sh[q][s] = sh[q];
                 }
             }
             let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
-            w.visc[s] = dot * irr;
+            w.c.visc[s] = dot * irr;
             // No slip at a boundary neighbour: the wall mirrors the velocity.
             let dvv = if BOUND { [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]] } else { dv };
             if SPH {
                 let mut gr = [0.0f32; 6];
                 velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
                 for q in 0..6 {
-                    w.grad[q][s] = gr[q];
+                    w.c.grad[q][s] = gr[q];
                 }
             } else {
                 let d = velgrad::fda_strain(dvv, [dx, dy, dz], rr2);
@@ -464,7 +451,7 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
                 w.dmag[s] = if nc.published { velgrad::shear_rate(&d) } else { velgrad::second_invariant(&d).abs() };
             }
             for q in 0..3 {
-                w.ace[q][s] = p_vpm * fr[q];
+                w.c.ace[q][s] = p_vpm * fr[q];
             }
         }
         if ddt_on && !BOUND {
@@ -503,36 +490,36 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
                     [vtemp * dvv[0], vtemp * dvv[1], vtemp * dvv[2]]
                 };
                 for q in 0..3 {
-                    w.ace[q][s] += a[q];
+                    w.c.ace[q][s] += a[q];
                 }
             }
             // The largest η of the real pairs (padding is at |D| = 0, the law's largest).
             w.eta[n..np].fill(0.0);
             acc.eta_max = acc.eta_max.max(lane_max(&w.eta, np));
         }
-        acc.ace[0] += lane_sum(&w.ace[0], np);
+        acc.ace[0] += lane_sum(&w.c.ace[0], np);
         if D3 {
-            acc.ace[1] += lane_sum(&w.ace[1], np);
+            acc.ace[1] += lane_sum(&w.c.ace[1], np);
         }
-        acc.ace[2] += lane_sum(&w.ace[2], np);
-        acc.ar += lane_sum(&w.ar, np);
+        acc.ace[2] += lane_sum(&w.c.ace[2], np);
+        acc.ar += lane_sum(&w.c.ar, np);
         if ddt_on && !BOUND {
-            acc.delta += lane_sum(&w.delta, np);
+            acc.delta += lane_sum(&w.c.delta, np);
         }
-        acc.visc = acc.visc.max(lane_max(&w.visc, np));
+        acc.visc = acc.visc.max(lane_max(&w.c.visc, np));
         if sh_on {
             // As coded in DualSPHysics, a skipped pair drops the x sum so far.
             if let Some(l) = last_skip {
                 acc.sh[0] = 0.0;
-                w.sh[0][..=l].fill(0.0);
+                w.c.sh[0][..=l].fill(0.0);
             }
             for q in 0..4 {
-                acc.sh[q] += lane_sum(&w.sh[q], np);
+                acc.sh[q] += lane_sum(&w.c.sh[q], np);
             }
         }
         if SPH {
             for q in 0..6 {
-                acc.grad[q] += lane_sum(&w.grad[q], np);
+                acc.grad[q] += lane_sum(&w.c.grad[q], np);
             }
         }
         w.b.s.n = 0;
@@ -675,7 +662,7 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
             (w.mass[s], w.eta[s]) = (mass, eta);
             if STRESS {
                 for c in 0..6 {
-                    w.tau[c][s] = tau[c];
+                    w.c.tau[c][s] = tau[c];
                 }
             }
         }
@@ -688,7 +675,7 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
             let (mass, irho_b) = (w.mass[s], b.irho[s]);
             let mut a = [0.0f32; 3];
             if STRESS {
-                let ts: Sym = std::array::from_fn(|c| me.tau[c] + w.tau[c][s]);
+                let ts: Sym = std::array::from_fn(|c| me.tau[c] + w.c.tau[c][s]);
                 let t = tau_dot(&ts, fr);
                 let c = mass * irho_b;
                 a = [c * t[0], c * t[1], c * t[2]];
@@ -711,14 +698,14 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
                 }
             }
             for q in 0..3 {
-                w.ace[q][s] = a[q];
+                w.c.ace[q][s] = a[q];
             }
         }
-        acc.ace[0] += lane_sum(&w.ace[0], np);
+        acc.ace[0] += lane_sum(&w.c.ace[0], np);
         if D3 {
-            acc.ace[1] += lane_sum(&w.ace[1], np);
+            acc.ace[1] += lane_sum(&w.c.ace[1], np);
         }
-        acc.ace[2] += lane_sum(&w.ace[2], np);
+        acc.ace[2] += lane_sum(&w.c.ace[2], np);
         w.b.s.n = 0;
     }
 }
