@@ -33,7 +33,7 @@ pub struct Slots<const CAP: usize> {
 }
 
 /// The real neighbours among one block of candidates, block-relative (`j` < BLOCK): what the
-/// boundary and multiphase loops visit one by one.
+/// boundary particles' continuity loop (dbc.rs) visits one by one.
 pub type Near = Slots<BLOCK>;
 
 impl<const CAP: usize> Slots<CAP> {

@@ -135,6 +135,23 @@ impl Me {
             tau: if pass2 && stress { fl.tau[i] } else { [0.0; 6] },
         }
     }
+
+    /// v_ab for the neighbour in slot `s` of `b`.
+    #[inline(always)]
+    fn dv<const D3: bool>(&self, b: &Batch, s: usize) -> [f32; 3] {
+        [self.v[0] - b.vx[s], if D3 { self.v[1] - b.vy[s] } else { 0.0 }, self.v[2] - b.vz[s]]
+    }
+
+    /// The v_ab of the viscous terms: no slip at a boundary neighbour (`BOUND`), where the
+    /// wall mirrors the velocity (2v_a), else `dv`.
+    #[inline(always)]
+    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3]) -> [f32; 3] {
+        if BOUND {
+            self.v.map(|v| 2.0 * v)
+        } else {
+            dv
+        }
+    }
 }
 
 #[derive(Clone, Copy, Default)]
@@ -184,22 +201,7 @@ impl Work {
     /// Boxed: about 45 KB, too much for a rayon worker's stack frame.
     fn new() -> Box<Work> {
         let z = [0.0f32; BATCH];
-        Box::new(Work {
-            b: Batch::new(),
-            mass: z,
-            same: z,
-            shm: z,
-            hk: z,
-            hty: z,
-            hm: z,
-            hn: z,
-            eta: z,
-            dmag: z,
-            fac: z,
-            irr: z,
-            drfr: z,
-            c: Contrib::new(),
-        })
+        Box::new(Work { b: Batch::new(), mass: z, same: z, shm: z, hk: z, hty: z, hm: z, hn: z, eta: z, dmag: z, fac: z, irr: z, drfr: z, c: Contrib::new() })
     }
 
     /// Gathers the batch's fields and the neighbours' phase data (`BOUND`: a boundary group,
@@ -424,7 +426,7 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
                 prs += k.tensil_f(rr2) * (me.tens + b.tens[s]);
             }
             let p_vpm = -prs * mass;
-            let dv = [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]];
+            let dv = me.dv::<D3>(b, s);
             w.c.ar[s] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
             let drfr = fac * rr2;
             (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
@@ -437,8 +439,7 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
             }
             let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
             w.c.visc[s] = dot * irr;
-            // No slip at a boundary neighbour: the wall mirrors the velocity.
-            let dvv = if BOUND { [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]] } else { dv };
+            let dvv = me.dv_visc::<BOUND>(dv);
             if SPH {
                 let mut gr = [0.0f32; 6];
                 velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
@@ -474,11 +475,7 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
                 let b = &w.b;
                 let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
                 let dy = if D3 { b.s.dy[s] } else { 0.0 };
-                let dvv = if BOUND {
-                    [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
-                } else {
-                    [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]]
-                };
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s));
                 let (eta, mass, irho_b) = (w.eta[s], w.mass[s], b.irho[s]);
                 let a = if CONSTEQ {
                     let fac = w.fac[s];
@@ -681,11 +678,7 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
                 a = [c * t[0], c * t[1], c * t[2]];
             }
             if !CONSTEQ {
-                let dvv = if BOUND {
-                    [2.0 * me.v[0], 2.0 * me.v[1], 2.0 * me.v[2]]
-                } else {
-                    [me.v[0] - b.vx[s], if D3 { me.v[1] - b.vy[s] } else { 0.0 }, me.v[2] - b.vz[s]]
-                };
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s));
                 let eb = w.eta[s];
                 // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
                 // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a

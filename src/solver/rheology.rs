@@ -241,6 +241,15 @@ mod tests {
         for d in sweep().chain([0.0, 1e-18, 1e6]) {
             assert_eq!(eta_dualsphysics(d, &p), p.k, "d={d}");
             assert_eq!(eta_published(d, &p), p.k, "gd={d}");
+            // The solver's branch-free f32 forms, also with the power law evaluated (`POW`, as
+            // when another phase of the scene has n ≠ 1).
+            let (k, d) = (p.k as f32, d as f32);
+            for e in [dsph_law::<false>(d, k, 0.0, 77.0, 1.0, 0.0, 0.0), dsph_law::<true>(d, k, 0.0, 77.0, 1.0, 0.0, 0.0)] {
+                assert_eq!(e, k, "f32 DualSPHysics form, d={d}");
+            }
+            for (plastic, power) in [published_law::<false>(d, k, 0.0, 77.0, 1.0), published_law::<true>(d, k, 0.0, 77.0, 1.0)] {
+                assert_eq!(plastic + power, k, "f32 published form, gd={d}");
+            }
         }
     }
 
