@@ -13,6 +13,7 @@ use anyhow::{Context, Result};
 
 use crate::io::partdata::{MOTIVE_DENSITY, MOTIVE_MOVEMENT, MOTIVE_POSITION};
 use crate::output::csv::{PartRow, RunRow};
+use crate::output::dtinfo::DtRecorder;
 use crate::output::format::{self, g, kint};
 use crate::output::parts::{PartStats, RunId};
 use crate::output::runlog::RunLog;
@@ -152,9 +153,17 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     if let Some(gs) = gauges.as_mut() {
         gs.csv_comma = opt.save.csv_comma;
     }
+    // SaveDt: None when the case has no <savedt>, so no per-step work.
+    let mut dtrec = sc.savedt.as_ref().map(|c| DtRecorder::new(c, sc.time_out, &opt.outdir, opt.save.csv_comma));
     log.line(format!("Loaded particles: {}", kint(solver.np() as u64)));
     log.line(format!("**{}-Simulation parameters:", if sc.dim == crate::scene::Dim::D2 { "2D" } else { "3D" }));
     log.block(&sc.to_string());
+    if let Some(c) = &sc.savedt {
+        let end = c.finish.map_or("END".to_string(), |f| format!("{f:.6}"));
+        log.line("SaveDt configuration:".to_string());
+        log.line(format!("  Time    : ({:.6} - {end})", c.start));
+        log.line(format!("  Interval: {:.6}", c.interval.unwrap_or(sc.time_out)));
+    }
     log.line(format!("Interaction instance: {}", solver.instance_name()));
     let g_ = &solver.grid;
     log.line(format!("CellMode=\"Full\" (cell size 2h = {})", g(2.0 * sc.h, 7)));
@@ -196,6 +205,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             dtmean: if acc.steps > 0 { acc.dt_sum / acc.steps as f64 } else { 0.0 },
             dtmin: if acc.steps > 0 { acc.dt_min } else { 0.0 },
             dtmax: acc.dt_max,
+            dterror: solver.scene.dt_fixed.is_some().then_some(solver.dt_error),
             timesim: sim,
             nct: nct as u32,
             nctsize: solver.grid.ncells() as u32,
@@ -241,6 +251,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     }
     let ts = Instant::now();
     save(&solver, &mut out, cpart, &acc, 0.0)?;
+    solver.dt_error = f64::MIN;
     if let Some(gs) = gauges.as_mut() {
         gs.save_part(cpart)?;
     }
@@ -259,6 +270,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     let mut failure: Option<anyhow::Error> = None;
     acc.reset();
     while solver.time < time_max {
+        let t_step = solver.time;
         let dt = match solver.step() {
             Ok(dt) => dt,
             Err(e) => {
@@ -280,6 +292,9 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         if let Some(gs) = gauges.as_mut() {
             gs.calculate_solver(&solver)?;
         }
+        if let Some(r) = dtrec.as_mut() {
+            r.add(t_step, &solver.last.eval);
+        }
         if solver.fluid.is_empty() || (sc.min_fluid_stop > 0.0 && (solver.fluid.len() as f64) < sc.min_fluid_stop * nfluid0) {
             stopped_by = Some(format!("fluid particles fell to {}", solver.fluid.len()));
         }
@@ -297,8 +312,12 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             let ts = Instant::now();
             let sim = sim_start.elapsed().as_secs_f64();
             save(&solver, &mut out, cpart, &acc, sim)?;
+            solver.dt_error = f64::MIN;
             if let Some(gs) = gauges.as_mut() {
                 gs.save_part(cpart)?;
+            }
+            if let Some(r) = dtrec.as_mut() {
+                r.save_part()?;
             }
             timer_save += ts.elapsed().as_secs_f64();
             let pr = acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0);
@@ -357,6 +376,9 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     if let Some(gs) = gauges.as_mut() {
         gs.flush()?;
     }
+    if let Some(r) = dtrec.as_mut() {
+        r.save_part()?;
+    }
     let total_wall = t_start.elapsed().as_secs_f64();
     let tot = solver.totals;
     if let Some(e) = &failure {
@@ -392,6 +414,9 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         for f in gs.files() {
             log.line(format!("Gauge file: {f}"));
         }
+    }
+    for f in dtrec.iter().flat_map(|r| r.files()) {
+        log.line(format!("SaveDt file: {f}"));
     }
     log.line(" ".to_string());
     log.line(format!("Finished execution (code={}).", if failure.is_some() { 1 } else { 0 }));

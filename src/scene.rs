@@ -12,6 +12,8 @@ use std::path::Path;
 use anyhow::{anyhow, bail, Context, Result};
 
 use crate::case::{Case, Constants, Stage};
+use crate::output::format::g;
+use crate::solver::timetable::FixedDt;
 use crate::io::partdata::PartData;
 use crate::particles::{BlockKind, MkBlock, ParticleSet};
 
@@ -184,7 +186,10 @@ pub struct Scene {
     /// First step of Symplectic (and DtIni of the log), s.
     pub dt_ini: f64,
     pub dt_min: f64,
-    pub dt_fixed: Option<f64>,
+    /// `DtFixed` or `DtFixedFile`: the dt of every step, instead of the variable one.
+    pub dt_fixed: Option<crate::solver::timetable::FixedDt>,
+    /// `ViscoTime`: Visco follows this table (the viscosity of each step from its start time).
+    pub visco_time: Option<crate::solver::timetable::TimeTable>,
     pub dt_all_particles: bool,
     pub dp: f64,
     pub h: f64,
@@ -214,6 +219,8 @@ pub struct Scene {
     pub min_fluid_stop: f64,
     /// Notes for Run.out: case features that are read but not modelled (gauges, ...).
     pub notes: Vec<String>,
+    /// `<special><savedt>` (None: no dt statistics are kept).
+    pub savedt: Option<crate::case::special::SaveDt>,
     /// `<special><gauges>`, resolved (empty: no gauge work at all).
     pub gauges: Vec<crate::gauges::GaugeConfig>,
     /// Non-Newtonian phases (None: the Newtonian solver, which pays nothing for them).
@@ -314,6 +321,16 @@ impl Scene {
         let h = c.h;
         let cs0 = c.cs0;
         let dt_ini = if p.dt_ini > 0.0 { p.dt_ini } else { h / cs0 };
+        let table = |(file, at): &(String, crate::case::Loc), what: &str| {
+            crate::solver::timetable::TimeTable::load(&crate::motion::datafile::resolve(&case.dir, file), what).map_err(|e| anyhow!("{at}: {e:#}"))
+        };
+        let dt_fixed = match (&p.dt_fixed_file, p.dt_fixed > 0.0) {
+            (Some((_, at)), true) => bail!("{at}: the parameters DtFixed and DtFixedFile cannot be used at the same time"),
+            (Some(f), false) => Some(FixedDt::Table(table(f, "dt (ms)")?)),
+            (None, true) => Some(FixedDt::Value(p.dt_fixed)),
+            (None, false) => None,
+        };
+        let visco_time = p.visco_time.as_ref().map(|f| table(f, "Visco")).transpose()?;
         let mut dt_min = if p.dt_min > 0.0 { p.dt_min } else { p.coef_dt_min * h / cs0 };
         let (case_min, case_max) = particles.bbox().ok_or_else(|| anyhow!("the case has no particles"))?;
         // DualSPHysics keeps KernelH in single precision; the border is computed from it.
@@ -378,6 +395,9 @@ impl Scene {
             if ddt != Ddt::None && multiphase.as_ref().is_some_and(|m| m.phases.iter().any(|ph| ph.cs == 0.0)) {
                 notes.push("DDT is off for the phases without <csound> (DualSPHysics uses c=0 for them)".into());
             }
+            if let Some((_, at)) = &p.visco_time {
+                bail!("{at}: unsupported: ViscoTime in a case with <nnphases> (each phase has its own visco) at {}", at.path);
+            }
         }
         if !case.special.outputparts.is_empty() {
             notes.push("<special><outputparts> filters are ignored: every particle is saved".into());
@@ -403,7 +423,9 @@ impl Scene {
             cfl,
             dt_ini,
             dt_min,
-            dt_fixed: (p.dt_fixed > 0.0).then_some(p.dt_fixed),
+            dt_fixed,
+            visco_time,
+            savedt: case.special.savedt.clone(),
             dt_all_particles: p.dt_all_particles,
             dp: c.dp,
             h,
@@ -603,6 +625,9 @@ impl fmt::Display for Scene {
             }
         } else {
             writeln!(f, "Viscosity=\"{vn}\"\n  Visco={vv}\n  ViscoBoundFactor={}", self.visco_bound_factor)?;
+            if let Some(t) = &self.visco_time {
+                writeln!(f, "  ViscoTime=\"{}\"", t.file.display())?;
+            }
         }
         let dn = match self.ddt {
             Ddt::None => "None",
@@ -621,8 +646,10 @@ impl fmt::Display for Scene {
         writeln!(f, "Dp={}\nKernelH={:.6}\nKernelSize={:.8}", self.dp, self.h, 2.0 * self.h)?;
         writeln!(f, "CteB={}\nGamma={}\nRhopZero={}\nCs0={}", self.b, self.gamma, self.rho0, self.cs0)?;
         writeln!(f, "CFLnumber={}\nDtIni={}\nDtMin={}", self.cfl, self.dt_ini, self.dt_min)?;
-        if let Some(d) = self.dt_fixed {
-            writeln!(f, "DtFixed={d}")?;
+        match &self.dt_fixed {
+            Some(FixedDt::Value(d)) => writeln!(f, "FixedDt={}", g(*d, 6))?,
+            Some(FixedDt::Table(t)) => writeln!(f, "FixedDtFile=\"{}\"", t.file.display())?,
+            None => {}
         }
         writeln!(f, "DtAllParticles={}", if self.dt_all_particles { "True" } else { "False" })?;
         writeln!(f, "MassFluid={}\nMassBound={}", self.mass_fluid, self.mass_bound)?;

@@ -69,7 +69,10 @@ pub struct Parameters {
     pub dt_ini: f64,
     pub dt_min: f64,
     pub dt_fixed: f64,
-    pub dt_fixed_file: Option<String>,
+    /// `DtFixedFile`: a table of dt (ms) against time (s), and where the key was given.
+    pub dt_fixed_file: Option<(String, Loc)>,
+    /// `ViscoTime`: a table of Visco against time (s), and where the key was given.
+    pub visco_time: Option<(String, Loc)>,
     pub dt_all_particles: bool,
     pub time_max: f64,
     pub time_out: f64,
@@ -117,6 +120,7 @@ impl Default for Parameters {
             dt_min: 0.0,
             dt_fixed: 0.0,
             dt_fixed_file: None,
+            visco_time: None,
             dt_all_particles: false,
             time_max: f64::NAN,
             time_out: f64::NAN,
@@ -140,7 +144,7 @@ impl Default for Parameters {
 /// deprecated and harmless.
 const PASSIVE_KEYS: &[&str] = &[
     "saveextraparts", "wrnpartsout", "partsoutmax", "ftignoreradius", "shiftadvcoef", "shiftadvale",
-    "shiftadvncpress", "viscotime", "posdouble", "nstep", "tempdiscretization",
+    "shiftadvncpress", "posdouble", "nstep", "tempdiscretization",
 ];
 
 impl Parameters {
@@ -234,6 +238,11 @@ impl Parameters {
                 }
             }
             "visco" => self.visco = num(cx)?,
+            "viscotime" => {
+                if !raw.is_empty() {
+                    self.visco_time = Some((raw.clone(), cx.loc(c)));
+                }
+            }
             "viscoboundfactor" => self.visco_bound_factor = num(cx)?,
             "densitydt" => self.density_dt = check(cx, c, &key, int(cx)?, 0..=3)?,
             "densitydtvalue" => self.density_dt_value = num(cx)?,
@@ -259,11 +268,16 @@ impl Parameters {
             "coefdtmin" => self.coef_dt_min = num(cx)?,
             "dtini" => self.dt_ini = num(cx)?,
             "dtmin" => self.dt_min = num(cx)?,
-            "dtfixed" => self.dt_fixed = num(cx)?,
+            "dtfixed" => {
+                // DualSPHysics 4 took a file name here; v5 has DtFixedFile for that.
+                self.dt_fixed = num(cx).map_err(|e| match e {
+                    CaseError::Bad { at, msg } => CaseError::Bad { at, msg: format!("{msg}; a table of dt against time goes in the parameter DtFixedFile") },
+                    e => e,
+                })?;
+            }
             "dtfixedfile" => {
                 if !raw.eq_ignore_ascii_case("none") && !raw.is_empty() {
-                    self.dt_fixed_file = Some(raw.clone());
-                    cx.unsupported(c, "DtFixedFile (dt table from a file)", Stage::Solver);
+                    self.dt_fixed_file = Some((raw.clone(), cx.loc(c)));
                 }
             }
             "dtallparticles" => self.dt_all_particles = flag(cx)?,

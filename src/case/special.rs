@@ -138,6 +138,20 @@ pub struct OutputFilter {
     pub inverse: bool,
 }
 
+/// `<savedt>` (DualSPHysics' JDsSaveDt): statistics of dt and its limits per interval to
+/// `DtInfo.csv`, with `alldt` every dt to `DtAllInfo.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SaveDt {
+    pub start: f64,
+    /// End of the recording; `None`: to the end of the run.
+    pub finish: Option<f64>,
+    /// Interval of one statistics row; `None`: TimeOut.
+    pub interval: Option<f64>,
+    /// Also AceMax, ViscDtMax and VelMax.
+    pub full_info: bool,
+    pub all_dt: bool,
+}
+
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Special {
     pub gauges: Vec<Gauge>,
@@ -146,6 +160,7 @@ pub struct Special {
     /// `(from time, output interval)` pairs of `<timeout>`.
     pub timeout: Vec<(f64, f64)>,
     pub outputparts: Vec<OutputFilter>,
+    pub savedt: Option<SaveDt>,
 }
 
 impl Special {
@@ -164,6 +179,20 @@ impl Special {
                         s.timeout.push((cx.req_num(t, "time")?, cx.req_num(t, "timeout")?));
                     }
                     s.timeout.sort_by(|a, b| a.0.total_cmp(&b.0));
+                }
+                "savedt" => {
+                    let flag = |n: &str| c.child(n).map_or(Ok(None), |e| cx.bool_attr(e, "value")).map(|v| v.unwrap_or(false));
+                    let interval = cx.child_value(c, "interval")?.filter(|&v| v >= 0.0);
+                    if interval == Some(0.0) {
+                        return Err(cx.err(c, "<savedt><interval> must be > 0 (or left out for TimeOut)"));
+                    }
+                    s.savedt = Some(SaveDt {
+                        start: cx.child_value(c, "start")?.unwrap_or(0.0),
+                        finish: cx.child_value(c, "finish")?.filter(|&v| v > 0.0),
+                        interval,
+                        full_info: flag("fullinfo")?,
+                        all_dt: flag("alldt")?,
+                    });
                 }
                 "outputparts" => {
                     for f in c.elements().filter(|f| f.name.to_ascii_lowercase().starts_with("filter")) {

@@ -1,5 +1,7 @@
-//! Motion data files (mvrectfile, mvrotfile, mvrotadvfile, mvpathfile): text tables read the way DualSPHysics'
-//! JReadDatafile reads them, and interpolated as JMotionMovActive::DfGetNewPos/DfGetNewAng do.
+//! Data files: the motion tables (mvrectfile, mvrotfile, mvrotadvfile, mvpathfile) and the
+//! time series of the parameters ViscoTime and DtFixedFile, text tables read the way
+//! DualSPHysics' JReadDatafile reads them, and interpolated as JMotionMovActive::DfGetNewPos/
+//! DfGetNewAng (and JDsViscoInput / JDsFixedDt, which interpolate the same way) do.
 //!
 //! JReadDatafile: lines starting with `#` are remarks; the separator is whichever of
 //! whitespace (spaces and tabs, runs collapsed), `;` or `,` occurs most in the first 20
@@ -28,7 +30,7 @@ pub fn resolve(dir: &Path, file: &str) -> PathBuf {
 
 /// The rows of a data file as numbers, with their 1-based line numbers.
 fn read_rows(path: &Path) -> Result<Vec<(usize, Vec<f64>)>> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read motion data file {}", path.display()))?;
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read data file {}", path.display()))?;
     let lines: Vec<(usize, &str)> = text
         .lines()
         .enumerate()
@@ -117,7 +119,7 @@ fn atof(s: &str) -> Option<f64> {
 
 fn check_times(path: &Path, rows: &[(usize, Vec<f64>)], times: &[f64]) -> Result<()> {
     if times.len() < 2 {
-        bail!("{}: motion data needs at least two times", path.display());
+        bail!("{}: a data table needs at least two times", path.display());
     }
     for k in 1..times.len() {
         if times[k] < times[k - 1] {
@@ -156,20 +158,21 @@ pub fn read_triples(path: &Path, fields: i32, fieldtime: i32, groups: &[[i32; 3]
     Ok((times, out))
 }
 
-/// JMotionDataRotAxis::LoadFileAng: `time angle` rows (angle as written).
-pub fn read_angles(path: &Path) -> Result<(Vec<f64>, Vec<f64>)> {
+/// Rows of `time value` (JMotionDataRotAxis::LoadFileAng: angles; JDsViscoInput,
+/// JDsFixedDt: viscosity, dt in ms); `what` names the value in messages.
+pub fn read_series(path: &Path, what: &str) -> Result<(Vec<f64>, Vec<f64>)> {
     let rows = read_rows(path)?;
     let mut times = Vec::with_capacity(rows.len());
-    let mut ang = Vec::with_capacity(rows.len());
+    let mut vals = Vec::with_capacity(rows.len());
     for (n, r) in &rows {
         if r.len() != 2 {
-            bail!("{}:{n}: {} values, but a rotation file has rows of time and angle", path.display(), r.len());
+            bail!("{}:{n}: {} values, but this file has rows of time and {what}", path.display(), r.len());
         }
         times.push(r[0]);
-        ang.push(r[1]);
+        vals.push(r[1]);
     }
     check_times(path, &rows, &times)?;
-    Ok((times, ang))
+    Ok((times, vals))
 }
 
 /// Linear interpolation at `t`, held at the first/last value outside the table

@@ -60,7 +60,7 @@ use glam::{DAffine3, DMat3, DVec3};
 
 use crate::case::motion::{Motion, MotionObject, MovKind};
 
-mod datafile;
+pub(crate) mod datafile;
 
 /// DualSPHysics' TORAD / TODEG (TypesDef.h).
 const TORAD: f64 = PI / 180.0;
@@ -632,7 +632,7 @@ fn convert(k: &MovKind, radians: bool, points: &mut Vec<[DVec3; 2]>, centers: &m
             Kind::RectFile { times, pos }
         }
         MovKind::RotFile { file, p1, p2 } => {
-            let (times, mut ang) = datafile::read_angles(&datafile::resolve(dir, file))?;
+            let (times, mut ang) = datafile::read_series(&datafile::resolve(dir, file), "angle")?;
             file_degrees(radians, &mut ang);
             Kind::RotFile { times, ang, axis: axis(*p1, *p2) }
         }

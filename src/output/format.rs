@@ -1,4 +1,4 @@
-//! Number and date formats of DualSPHysics' text output: C's `%g` and `%f`, `KINT` integers
+//! Number and date formats of DualSPHysics' text output: C's `%g`, `%E` and `%f`, `KINT` integers
 //! with thousands separators, and `DD-MM-YYYY HH:MM:SS` dates.
 
 /// C `printf("%.{prec}g", x)`.
@@ -22,6 +22,23 @@ pub fn g(x: f64, prec: usize) -> String {
         let decimals = (prec as i32 - 1 - exp).max(0) as usize;
         trim_zeros(&format!("{:.*}", decimals, x)).to_string()
     }
+}
+
+/// C `%<w>.<p>E`: `1000.0` with (15, 7) → `  1.0000000E+03`.
+pub fn fmt_e(x: f64, width: usize, p: usize) -> String {
+    let s = if x.is_finite() {
+        let e = format!("{x:.p$e}");
+        let (mant, exp) = e.split_once('e').expect("exponent");
+        let exp: i32 = exp.parse().expect("exponent digits");
+        format!("{mant}E{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs())
+    } else if x.is_nan() {
+        "NAN".into()
+    } else if x > 0.0 {
+        "INF".into()
+    } else {
+        "-INF".into()
+    };
+    format!("{s:>width$}")
 }
 
 fn trim_zeros(s: &str) -> &str {
@@ -92,6 +109,11 @@ mod tests {
         assert_eq!(kint(21001), "21,001");
         assert_eq!(kint(3659052), "3,659,052");
         assert_eq!(kint(0), "0");
+        assert_eq!(fmt_e(1000.0, 15, 7), "  1.0000000E+03");
+        assert_eq!(fmt_e(-0.0123, 15, 7), " -1.2300000E-02");
+        assert_eq!(fmt_e(0.0, 15, 7), "  0.0000000E+00");
+        // DualSPHysics' SaveDt writes an absent limit as DBL_MAX·CFL.
+        assert_eq!(fmt_e(f64::MAX * 0.2, 20, 12), " 3.595386269725E+307");
         assert_eq!(date(0), "01-01-1970 00:00:00");
         assert_eq!(date(1765737880), "14-12-2025 18:44:40");
     }

@@ -5,6 +5,7 @@
 //! appended-list files are rewritten whole each PART for the same reason.
 
 pub mod csv;
+pub mod dtinfo;
 pub mod format;
 pub mod parts;
 pub mod runlog;

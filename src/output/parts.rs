@@ -146,6 +146,8 @@ pub struct PartStats {
     pub dtmean: f64,
     pub dtmin: f64,
     pub dtmax: f64,
+    /// DtFixed / DtFixedFile runs: the largest excess of the fixed dt over the variable one.
+    pub dterror: Option<f64>,
     pub timesim: f64,
     pub nct: u32,
     pub nctsize: u32,
@@ -174,6 +176,11 @@ impl PartStats {
             ("dtmean", Double(self.dtmean)),
             ("dtmin", Double(self.dtmin)),
             ("dtmax", Double(self.dtmax)),
+        ]);
+        if let Some(e) = self.dterror {
+            v.push(("dterror", Double(e)));
+        }
+        v.extend([
             ("timesim", Double(if nortimes { 0.0 } else { self.timesim })),
             ("nct", Uint(self.nct)),
             ("nctsize", Uint(self.nctsize)),

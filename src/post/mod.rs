@@ -20,6 +20,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 
 use crate::io::partdata::{PartData, PartHead, PartHeader};
+pub use crate::output::format::fmt_e;
 
 // ------------------------------------------------------------------------------------------------------------
 // Run folders
@@ -409,23 +410,6 @@ fn strip_zeros(s: &str) -> &str {
     }
 }
 
-/// C `%<w>.<p>E`: `1000.0` with (15, 7) → `  1.0000000E+03`.
-pub fn fmt_e(x: f64, width: usize, p: usize) -> String {
-    let s = if x.is_finite() {
-        let e = format!("{x:.p$e}");
-        let (mant, exp) = e.split_once('e').expect("exponent");
-        let exp: i32 = exp.parse().expect("exponent digits");
-        format!("{mant}E{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs())
-    } else if x.is_nan() {
-        "NAN".into()
-    } else if x > 0.0 {
-        "INF".into()
-    } else {
-        "-INF".into()
-    };
-    format!("{s:>width$}")
-}
-
 /// Pressure from density by the Tait equation of state (spec §3.3) as PartVTK prints it:
 /// `B*((rhop/rhop0)^gamma - 1)` evaluated in double precision, then rounded to float (this reproduces every
 /// `Press` value of the real PartVTK files bit for bit; a single-precision evaluation does not).
@@ -460,9 +444,6 @@ mod tests {
 
     #[test]
     fn printf_e_matches_c() {
-        assert_eq!(fmt_e(1000.0, 15, 7), "  1.0000000E+03");
-        assert_eq!(fmt_e(-0.0123, 15, 7), " -1.2300000E-02");
-        assert_eq!(fmt_e(0.0, 15, 7), "  0.0000000E+00");
     }
 
     #[test]

@@ -25,6 +25,7 @@ pub mod shifting;
 pub mod sps;
 pub mod symplectic;
 pub mod timestep;
+pub mod timetable;
 pub mod velgrad;
 pub mod verlet;
 pub mod viscosity;
@@ -46,7 +47,7 @@ use kernel::{Cubic, Kernel, Wendland};
 use multiphase::{NnConsts, NnDdt, Pass1Out, PhaseHot};
 use shifting::{NoShift, Shift, ShiftTerm};
 use sps::{LaminarSps, Sym};
-use timestep::{dt_variable, DtParams};
+use timestep::{dt_variable, Dt, DtParams};
 use viscosity::{Artificial, Laminar, ViscoTerm};
 
 /// One particle group in cell order: state, integrator memory, hot copy and derivatives.
@@ -165,6 +166,17 @@ pub struct StepInfo {
     /// How many dt evaluations were raised to DtMin (0..2).
     pub dt_modif: u32,
     pub counts: Counts,
+    /// The step's final dt evaluation (Symplectic: the corrector's) and its inputs.
+    pub eval: DtEval,
+}
+
+/// A dt evaluation and what it was computed from (DualSPHysics' SaveDt records these).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct DtEval {
+    pub dt: Dt,
+    pub ace_max: f64,
+    pub visc_dt_max: f64,
+    pub vel_max: f64,
 }
 
 /// Statistics since the start of the run.
@@ -409,6 +421,9 @@ pub struct Solver {
     verlet_count: u32,
     /// Symplectic: the dt of the next step (DtIni at the start).
     pub dt_pre: f64,
+    /// DtFixed / DtFixedFile: the largest excess of the fixed dt over the variable one since
+    /// the runner last reset it at a Part (JDsFixedDt's DtError, PartInfo's `dterror`).
+    pub dt_error: f64,
     pub last: StepInfo,
     pub totals: Totals,
     pub timers: Timers,
@@ -434,6 +449,10 @@ impl Solver {
         s.time = time;
         if let Some(m) = &mut s.moving {
             m.skip_to(time);
+        }
+        if let Some(f) = &s.scene.dt_fixed {
+            s.dt_pre = f.at(time);
+            s.dt_error = s.dt_pre - s.scene.dt_ini;
         }
         if let Some(dt) = symplectic_dt_pre {
             s.dt_pre = dt;
@@ -478,7 +497,7 @@ impl Solver {
             visco_bound: (visco * scene.visco_bound_factor) as f32,
         };
         let relax = scene.multiphase.as_ref().map_or(0.0, |m| m.relaxation_dt);
-        let dtp = DtParams { h, cs0: scene.cs0, cfl: scene.cfl, dt_min: scene.dt_min, dt_fixed: scene.dt_fixed, relax };
+        let dtp = DtParams { h, cs0: scene.cs0, cfl: scene.cfl, dt_min: scene.dt_min, relax };
         let limits = Limits {
             min: scene.domain_min,
             max: scene.domain_max,
@@ -542,7 +561,9 @@ impl Solver {
             bound_moved: false,
             bound_vel_max: 0.0,
             tait: Tait::new(scene.b, scene.rho0, scene.gamma),
-            dt_pre: scene.dt_ini,
+            dt_pre: scene.dt_fixed.as_ref().map_or(scene.dt_ini, |f| f.at(0.0)),
+            // JSph::InitRun's first GetDt, against DtIni.
+            dt_error: scene.dt_fixed.as_ref().map_or(f64::MIN, |f| f.at(0.0) - scene.dt_ini),
             scene,
             grid,
             search,
@@ -655,13 +676,28 @@ impl Solver {
         (m as f64).sqrt()
     }
 
-    fn dt(&mut self, c: &Counts, modif: &mut u32) -> Result<f64> {
-        let d = dt_variable(&self.dtp, self.ace_max(), self.vel_max, c.visc_max as f64, c.eta_max as f64)
+    fn dt(&mut self, c: &Counts, modif: &mut u32) -> Result<DtEval> {
+        let fixed = self.scene.dt_fixed.as_ref().map(|f| f.at(self.time));
+        let (ace_max, visc_dt_max) = (self.ace_max(), c.visc_max as f64);
+        let d = dt_variable(&self.dtp, fixed, ace_max, self.vel_max, visc_dt_max, c.eta_max as f64)
             .map_err(|e| anyhow::anyhow!("step {} (t={} s): {e}", self.nstep, self.time))?;
         if d.raised_to_min {
             *modif += 1;
         }
-        Ok(d.dt)
+        if fixed.is_some() {
+            self.dt_error = self.dt_error.max(d.fixed_excess);
+        }
+        Ok(DtEval { dt: d, ace_max, visc_dt_max, vel_max: self.vel_max })
+    }
+
+    /// ViscoTime: the viscosity of the step that starts now (JSphCpuSingle::Run sets it
+    /// before each step; the boundary's is ViscoBoundFactor times it there too).
+    fn follow_visco_time(&mut self) {
+        if let Some(t) = &self.scene.visco_time {
+            let v = t.at_f32(self.time);
+            self.pc.visco_fluid = v;
+            self.pc.visco_bound = v * self.scene.visco_bound_factor as f32;
+        }
     }
 
     fn shift_displacements(&mut self, dt: f64) -> bool {
@@ -689,10 +725,12 @@ impl Solver {
         let d3 = self.scene.dim == Dim::D3;
         let rho0 = self.scene.rho0 as f32;
         let mut modif = 0;
-        let (dt, counts) = match self.scene.step {
+        self.follow_visco_time();
+        let (dt, counts, eval) = match self.scene.step {
             StepAlgorithm::Verlet { euler_every } => {
                 let c = self.interaction();
-                let dt = self.dt(&c, &mut modif)?;
+                let eval = self.dt(&c, &mut modif)?;
+                let dt = eval.dt.dt;
                 let shifted = self.shift_displacements(dt);
                 let t0 = Instant::now();
                 self.verlet_count += 1;
@@ -708,19 +746,20 @@ impl Solver {
                 self.run_motion(dt)?;
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
-                (dt, c)
+                (dt, c, eval)
             }
             StepAlgorithm::Symplectic => {
                 let dt = self.dt_pre;
                 let c1 = self.interaction();
-                let dt_p = self.dt(&c1, &mut modif)?;
+                let dt_p = self.dt(&c1, &mut modif)?.dt.dt;
                 let t0 = Instant::now();
                 symplectic::predictor_fluid(&mut self.fluid, dt, g, &self.limits, d3);
                 symplectic::predictor_bound(&mut self.bound, dt, rho0);
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
                 let c2 = self.interaction();
-                let dt_c = self.dt(&c2, &mut modif)?;
+                let eval = self.dt(&c2, &mut modif)?;
+                let dt_c = eval.dt.dt;
                 let shifted = self.shift_displacements(dt);
                 let t0 = Instant::now();
                 let sh = std::mem::take(&mut self.fluid.shift);
@@ -731,7 +770,7 @@ impl Solver {
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
                 self.dt_pre = dt_p.min(dt_c);
-                (dt, Counts::merge(c1, c2))
+                (dt, Counts::merge(c1, c2), eval)
             }
         };
         self.time += dt;
@@ -739,7 +778,7 @@ impl Solver {
         self.totals.steps += 1;
         self.totals.particle_steps += np;
         self.totals.dt_modif += modif as u64;
-        self.last = StepInfo { dt, dt_modif: modif, counts };
+        self.last = StepInfo { dt, dt_modif: modif, counts, eval };
         Ok(dt)
     }
 

@@ -1,7 +1,8 @@
 //! Variable time step (spec §3.7, DualSPHysics `DtVariable`), from J.J. Monaghan, A. Kos,
 //! "Solitary waves on a Cretan beach", J. Waterw. Port Coast. Ocean Eng. 125 (1999) 145–155:
 //! dt1 = sqrt(h/AceMax) (force condition), dt2 = h/(max(cs0, 10·VelMax) + h·ViscDtMax)
-//! (CFL + viscous condition), dt = CFL·min(dt1, dt2), then DtFixed, then raised to DtMin.
+//! (CFL + viscous condition), dt = CFL·min(dt1, dt2), then DtFixed / DtFixedFile, then
+//! raised to DtMin.
 //! The multiphase solver adds dt3 = h²/(η_max·λ) (spec §2.5; λ = RelaxationDt divides).
 
 #[derive(Debug, Clone, Copy)]
@@ -10,36 +11,40 @@ pub struct DtParams {
     pub cs0: f64,
     pub cfl: f64,
     pub dt_min: f64,
-    pub dt_fixed: Option<f64>,
     /// RelaxationDt λ of the viscous limit dt3; 0 without phases (no dt3).
     pub relax: f64,
 }
 
-/// The result of one dt evaluation: the step and whether DtMin replaced it.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The result of one dt evaluation: the step, whether DtMin replaced it, and the limits it
+/// came from (each already times CFL; f64::MAX·CFL where a limit does not apply, as
+/// DualSPHysics' SaveDt has them).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Dt {
     pub dt: f64,
     pub raised_to_min: bool,
+    pub dt1: f64,
+    pub dt2: f64,
+    pub dt3: f64,
+    /// A fixed dt's excess over the variable one (JDsFixedDt's DtError); 0 without one.
+    pub fixed_excess: f64,
 }
 
-pub fn dt_variable(p: &DtParams, ace_max: f64, vel_max: f64, visc_dt_max: f64, eta_max: f64) -> Result<Dt, String> {
+/// `fixed`: the DtFixed / DtFixedFile value for this step, which replaces CFL·min(...).
+pub fn dt_variable(p: &DtParams, fixed: Option<f64>, ace_max: f64, vel_max: f64, visc_dt_max: f64, eta_max: f64) -> Result<Dt, String> {
     if !(ace_max.is_finite() && vel_max.is_finite() && visc_dt_max.is_finite() && eta_max.is_finite()) {
         return Err(format!("non-finite dt inputs: AceMax={ace_max}, VelMax={vel_max}, ViscDtMax={visc_dt_max}, ViscEtaDtMax={eta_max}"));
     }
     let dt1 = if ace_max > 0.0 { (p.h / ace_max).sqrt() } else { f64::MAX };
     let dt2 = p.h / (p.cs0.max(vel_max * 10.0) + p.h * visc_dt_max);
     let dt3 = if p.relax > 0.0 && eta_max > 0.0 { p.h * p.h / (eta_max * p.relax) } else { f64::MAX };
-    let mut dt = p.cfl * dt1.min(dt2).min(dt3);
-    if let Some(f) = p.dt_fixed {
-        dt = f;
-    }
+    let var = p.cfl * dt1.min(dt2).min(dt3);
+    let dt = fixed.unwrap_or(var);
     if !dt.is_finite() {
         return Err(format!("the time step is not finite (dt1={dt1}, dt2={dt2}, AceMax={ace_max}, VelMax={vel_max}, ViscDtMax={visc_dt_max})"));
     }
-    if dt < p.dt_min {
-        return Ok(Dt { dt: p.dt_min, raised_to_min: true });
-    }
-    Ok(Dt { dt, raised_to_min: false })
+    let (dt, raised_to_min) = if dt < p.dt_min { (p.dt_min, true) } else { (dt, false) };
+    let fixed_excess = fixed.map_or(0.0, |f| f - var);
+    Ok(Dt { dt, raised_to_min, dt1: p.cfl * dt1, dt2: p.cfl * dt2, dt3: p.cfl * dt3, fixed_excess })
 }
 
 #[cfg(test)]
@@ -47,19 +52,24 @@ mod tests {
     use super::*;
     #[test]
     fn dt_rules() {
-        let p = DtParams { h: 0.0141421, cs0: 88.367, cfl: 0.2, dt_min: 8.0e-6, dt_fixed: None, relax: 0.0 };
-        let d = dt_variable(&p, 0.0, 0.0, 0.0, 0.0).unwrap();
+        let p = DtParams { h: 0.0141421, cs0: 88.367, cfl: 0.2, dt_min: 8.0e-6, relax: 0.0 };
+        let d = dt_variable(&p, None, 0.0, 0.0, 0.0, 0.0).unwrap();
         println!("still fluid: dt {:.6e} (CFL·h/cs0 = {:.6e})", d.dt, 0.2 * 0.0141421 / 88.367);
         assert!((d.dt - 0.2 * 0.0141421 / 88.367).abs() < 1e-12);
-        let d = dt_variable(&p, 1e9, 0.0, 0.0, 0.0).unwrap();
+        assert_eq!((d.dt1, d.dt2, d.dt3), (0.2 * f64::MAX, d.dt, 0.2 * f64::MAX));
+        let d = dt_variable(&p, None, 1e9, 0.0, 0.0, 0.0).unwrap();
         assert!(d.raised_to_min && d.dt == 8.0e-6);
-        let d = dt_variable(&DtParams { dt_fixed: Some(1e-5), ..p }, 1.0, 1.0, 1.0, 0.0).unwrap();
+        let d = dt_variable(&p, Some(1e-5), 1.0, 1.0, 1.0, 0.0).unwrap();
         assert_eq!(d.dt, 1e-5);
-        assert!(dt_variable(&p, f64::NAN, 0.0, 0.0, 0.0).is_err() && dt_variable(&p, 0.0, f64::INFINITY, 0.0, 0.0).is_err());
+        // CFL·h/(cs0 + h) is the variable dt here; the fixed one exceeds it by the rest.
+        let var = 0.2 * 0.0141421 / (88.367 + 0.0141421);
+        println!("fixed 1e-5 against the variable {var:e}: excess {:e}", d.fixed_excess);
+        assert!((d.fixed_excess - (1e-5 - var)).abs() < 1e-18);
+        assert!(dt_variable(&p, None, f64::NAN, 0.0, 0.0, 0.0).is_err() && dt_variable(&p, None, 0.0, f64::INFINITY, 0.0, 0.0).is_err());
         // Without phases η_max is ignored; with λ it limits: CFL·h²/(η·λ).
-        assert_eq!(dt_variable(&p, 0.0, 0.0, 0.0, 41.0).unwrap().dt, d_still(&p));
+        assert_eq!(dt_variable(&p, None, 0.0, 0.0, 0.0, 41.0).unwrap().dt, d_still(&p));
         let q = DtParams { relax: 0.2, dt_min: 0.0, ..p };
-        let d = dt_variable(&q, 0.0, 0.0, 0.0, 41.0).unwrap();
+        let d = dt_variable(&q, None, 0.0, 0.0, 0.0, 41.0).unwrap();
         println!("viscous limit: dt {:.6e} (CFL·h²/(41·0.2) = {:.6e})", d.dt, 0.2 * 0.0141421f64.powi(2) / (41.0 * 0.2));
         assert!(!d.raised_to_min && (d.dt - 0.2 * 0.0141421f64.powi(2) / (41.0 * 0.2)).abs() < 1e-15);
     }
