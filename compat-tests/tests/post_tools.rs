@@ -6,6 +6,8 @@
 //!   lines of the DamBreak example script (the run's Part files 0, 5 and 10 are kept, so those rows are
 //!   compared);
 //! - written `.vtk` and `.vtp` files read back by the independent `vtkio` crate;
+//! - `rsph partvtkout` vs the real PartVTKOut's files for the 2D dam break's excluded particles
+//!   (`data/partvtkout`, PROVENANCE.md there);
 //! - `rsph compare` of a run with itself and with a perturbed copy.
 //!
 //! Every test prints what it measured (`cargo test -p compat-tests --release --test post_tools --
@@ -507,6 +509,42 @@ fn written_vtk_and_vtp_open_with_vtkio() {
 
 // ------------------------------------------------------------------------------------------------------------
 // compare
+
+#[test]
+fn partvtkout_reproduces_real_partvtkout_files() {
+    let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
+    let data = runs.join("dambreak2d_val_dp001/run/data");
+    let xml = runs.join("dambreak2d_val_dp001/gencase/CaseDambreakVal2D.xml");
+    let reference = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/partvtkout");
+    let out = scratch("partvtkout");
+    // The three command lines the reference files were made with (PROVENANCE.md).
+    assert_eq!(rsph(&["partvtkout", "-dirdata", s(&data), "-savevtk", s(&out.join("a/PartFluidOut")), "-SaveResume", s(&out.join("a/_ResumeFluidOut"))]), 0);
+    assert_eq!(rsph(&["partvtkout", "-dirdata", s(&data), "-savecsv", s(&out.join("b/PartOut")), "-onlynew", "-savevtk", s(&out.join("b/New"))]), 0);
+    assert_eq!(
+        rsph(&["partvtkout", "-dirdata", s(&data), "-filexml", s(&xml), "-first:112", "-last:114", "-savevtk", s(&out.join("c/M")), "-savecsv", s(&out.join("c/c.csv")), "-SaveResume", s(&out.join("c/r.csv")), "-onlypos:0:-1:0:3.9:1:9"]),
+        0
+    );
+    let pairs = [
+        ("a/_ResumeFluidOut.csv", "_ResumeFluidOut.csv"),
+        ("a/PartFluidOut_0000.vtk", "PartFluidOut_0000.vtk"),
+        ("a/PartFluidOut_0111.vtk", "PartFluidOut_0111.vtk"),
+        ("a/PartFluidOut_0149.vtk", "PartFluidOut_0149.vtk"),
+        ("b/PartOut.csv", "PartOut.csv"),
+        ("b/New_0113.vtk", "New_0113.vtk"),
+        ("c/M_0113.vtk", "M_0113.vtk"),
+        ("c/r.csv", "M_resume.csv"),
+        ("c/c.csv", "M_parts.csv"),
+    ];
+    for (ours, theirs) in pairs {
+        let (a, b) = (std::fs::read(out.join(ours)).unwrap(), std::fs::read(reference.join(theirs)).unwrap());
+        let first_diff = a.iter().zip(&b).position(|(x, y)| x != y);
+        println!("{ours}: {} bytes, PartVTKOut's {theirs}: {} bytes, first difference at {first_diff:?}", a.len(), b.len());
+        assert!(a == b, "{ours} differs from PartVTKOut's {theirs}");
+    }
+    // Every Part from 0 to the last with exclusions (149) has a file.
+    assert_eq!(std::fs::read_dir(out.join("a")).unwrap().count(), 150 + 1);
+    let _ = std::fs::remove_dir_all(&out);
+}
 
 fn copy_dir(a: &Path, b: &Path) {
     std::fs::create_dir_all(b).unwrap();

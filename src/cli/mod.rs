@@ -9,6 +9,7 @@ pub mod hbp;
 pub mod info;
 pub mod measure;
 pub mod partvtk;
+pub mod partvtkout;
 pub mod plot;
 pub mod run;
 pub mod select;
@@ -36,6 +37,9 @@ pub enum Command {
     Bench(bench::Args),
     /// PartVTK's job: particle VTK/VTP/CSV files per Part, with -onlytype, -onlymk and -vars filters.
     Partvtk(partvtk::Args),
+    /// PartVTKOut's job: the excluded particles (PartOut_NNN.obi4) as VTK files per Part, a CSV
+    /// and a summary per Part and motive.
+    Partvtkout(partvtkout::Args),
     /// MeasureTool's job: velocity, pressure, density, kernel sum or elevation interpolated at points.
     Measure(measure::Args),
     /// Compare two run folders (gauge CSVs by time, Part files by Idp); non-zero exit past --tol.
@@ -82,6 +86,7 @@ pub fn main_with(args: Vec<String>) -> anyhow::Result<i32> {
         Command::Run(a) => run::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Partvtk(a) => partvtk::run(a),
+        Command::Partvtkout(a) => partvtkout::run(a),
         Command::Measure(a) => measure::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Hbp(a) => hbp::run(a),

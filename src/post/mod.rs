@@ -12,6 +12,7 @@
 pub mod compare;
 pub mod measure;
 pub mod partvtk;
+pub mod partvtkout;
 pub mod points;
 pub mod savehdf5;
 
