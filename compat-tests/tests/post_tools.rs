@@ -6,6 +6,8 @@
 //!   lines of the DamBreak example script (the run's Part files 0, 5 and 10 are kept, so those rows are
 //!   compared);
 //! - written `.vtk` and `.vtp` files read back by the independent `vtkio` crate;
+//! - `rsph partvtk -vars:+vor` vs the real PartVTK's vorticity on the 2D and 3D dam breaks
+//!   (`data/partvtk_vor`);
 //! - `rsph partvtkout` vs the real PartVTKOut's files for the 2D dam break's excluded particles
 //!   (`data/partvtkout`, PROVENANCE.md there);
 //! - `rsph compare` of a run with itself and with a perturbed copy.
@@ -509,6 +511,43 @@ fn written_vtk_and_vtp_open_with_vtkio() {
 
 // ------------------------------------------------------------------------------------------------------------
 // compare
+
+#[test]
+fn partvtk_vorticity_matches_real_partvtk() {
+    let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
+    let out = scratch("vor");
+    let reference = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/partvtk_vor");
+    for (run, part, file) in [("dambreak2d_val_dp001", 50u32, "dambreak2d_PartFluid_0050_vor.csv"), ("dambreak3d_dp002", 10, "dambreak3d_PartFluid_0010_vor.csv")] {
+        let data = runs.join(run).join("run/data");
+        let base = out.join(run).join("PartFluid");
+        let (first, last) = (format!("-first:{part}"), format!("-last:{part}"));
+        assert_eq!(rsph(&["partvtk", "-dirin", s(&data), &first, &last, "-savecsv", s(&base), "-onlytype:-all,+fluid", "-vars:+vor"]), 0);
+        let text = std::fs::read_to_string(out.join(run).join(format!("PartFluid_{part:04}.csv"))).unwrap();
+        let mut lines = text.lines().skip(3);
+        let head: Vec<&str> = lines.next().unwrap().split(';').collect();
+        let (ki, kv) = (head.iter().position(|h| *h == "Idp").unwrap(), head.iter().position(|h| h.starts_with("Vor.x")).expect("Vor columns"));
+        let ours: HashMap<u32, [f64; 3]> = lines
+            .map(|l| {
+                let f: Vec<&str> = l.split(';').collect();
+                (f[ki].parse().unwrap(), [0, 1, 2].map(|c| f[kv + c].trim().parse().unwrap()))
+            })
+            .collect();
+        let (mut worst, mut n, mut big) = (0.0f64, 0, 0.0f64);
+        for l in std::fs::read_to_string(reference.join(file)).unwrap().lines().skip(1) {
+            let f: Vec<f64> = l.split(';').map(|x| x.trim().parse().unwrap()).collect();
+            let o = ours[&(f[0] as u32)];
+            for c in 0..3 {
+                worst = worst.max((o[c] - f[1 + c]).abs() / (1e-2 + f[1 + c].abs()));
+                big = big.max(f[1 + c].abs());
+            }
+            n += 1;
+        }
+        println!("{run} Part {part}: {n} particles, largest |Vor| {big:.1} 1/s, largest difference to PartVTK {worst:.2e} relative (+0.01 1/s)");
+        // Both are single-precision outputs of sums in different orders.
+        assert!(n > 1000 && worst < 1e-4, "vorticity differs from PartVTK's by {worst}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
 
 #[test]
 fn partvtkout_reproduces_real_partvtkout_files() {

@@ -13,7 +13,7 @@ use crate::post::parse_vars;
 pub struct Args {
     #[command(flatten)]
     pub sel: SelectArgs,
-    /// Variables: idp, vel, rhop, press, type, mk with `+`/`-` and `all` (default idp,vel,rhop,press,type).
+    /// Variables: idp, vel, rhop, press, vor, type, mk (and visceff, strainrate, stress of HBP runs) with `+`/`-` and `all` (default idp,vel,rhop,press,type).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
     pub vars: Vec<String>,
     /// Legacy binary VTK files `<BASE>_NNNN.vtk` (a base ending in `.vtp` writes XML `.vtp` instead).

@@ -151,13 +151,13 @@ impl Kernel {
 }
 
 /// A uniform grid over a particle set, cell size = the interaction radius.
-struct Grid {
+pub(super) struct Grid {
     cell: f64,
     map: HashMap<[i64; 3], Vec<u32>>,
 }
 
 impl Grid {
-    fn new(pos: &[[f64; 3]], sel: &[usize], cell: f64) -> Grid {
+    pub(super) fn new(pos: &[[f64; 3]], sel: &[usize], cell: f64) -> Grid {
         let mut map: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
         for &i in sel {
             map.entry(Self::key(&pos[i], cell))
@@ -169,7 +169,7 @@ impl Grid {
     fn key(p: &[f64; 3], cell: f64) -> [i64; 3] {
         p.map(|c| (c / cell).floor() as i64)
     }
-    fn around(&self, p: &[f64; 3], mut f: impl FnMut(usize)) {
+    pub(super) fn around(&self, p: &[f64; 3], mut f: impl FnMut(usize)) {
         let k = Self::key(p, self.cell);
         for dz in -1..=1 {
             for dy in -1..=1 {

@@ -15,6 +15,7 @@ pub mod partvtk;
 pub mod partvtkout;
 pub mod points;
 pub mod savehdf5;
+pub mod vorticity;
 
 use std::path::{Path, PathBuf};
 

@@ -9,8 +9,8 @@
 //! - `Press = B·((ρ/ρ0)^γ − 1)` from the Part header constants, computed in double precision and
 //!   rounded to float (bit-identical to the real files).
 //!
-//! `Mk` (the `+mk` variable, unsigned_short) is placed after `Type`; the real tool's position for it was
-//! not seen in a real file.
+//! `Mk` (the `+mk` variable, unsigned_short) is placed after `Type`, as in the real tool's CSV.
+//! `Vor` (`+vor`, float×3, [`super::vorticity`]) comes between `Press` and `Type`, as there.
 //!
 //! rsph's multiphase runs also store per-particle rheology arrays in their Part files (DualSPHysics
 //! stores none, see its issues #77, #248, #333); `-vars:+visceff,+strainrate,+stress` writes them
@@ -30,7 +30,7 @@ use crate::io::partdata::{PartData, RHEOLOGY_ARRAYS};
 use crate::io::vtk::{write_points, write_vtp, VtkArray, VtkData};
 
 /// Variables PartVTK can write, in output order.
-pub const KNOWN_VARS: [&str; 9] = ["idp", "vel", "rhop", "press", "type", "mk", "visceff", "strainrate", "stress"];
+pub const KNOWN_VARS: [&str; 10] = ["idp", "vel", "rhop", "press", "vor", "type", "mk", "visceff", "strainrate", "stress"];
 /// The rheology variables: (variable, Part file array, CSV header). Effective kinematic
 /// viscosity η, shear rate γ̇ = sqrt(2 D:D), shear stress ρ·η·γ̇.
 pub const NN_VARS: [(&str, &str, &str); 3] = [
@@ -94,6 +94,8 @@ pub struct Selection {
     pub press: Vec<f32>,
     pub kind: Vec<Kind>,
     pub mk: Vec<u32>,
+    /// `+vor`: the vorticity of each selected particle (empty otherwise).
+    pub vor: Vec<[f32; 3]>,
     /// The requested [`NN_VARS`] (array name, values), in that order.
     pub nn: Vec<(&'static str, Vec<f32>)>,
 }
@@ -124,6 +126,7 @@ pub fn select(
         press: Vec::new(),
         kind: Vec::new(),
         mk: Vec::new(),
+        vor: Vec::new(),
         nn: Vec::new(),
     };
     let mut rows = Vec::new();
@@ -149,6 +152,9 @@ pub fn select(
         s.kind.push(k);
         s.mk.push(mk.unwrap_or(0));
         rows.push(i);
+    }
+    if vars.iter().any(|v| v == "vor") {
+        s.vor = super::vorticity::vorticity(part, cls, &rows);
     }
     for (var, name, _) in NN_VARS {
         if !vars.iter().any(|v| v == var) {
@@ -180,6 +186,9 @@ pub fn arrays(s: &Selection, opt: &Options) -> Vec<VtkArray> {
     }
     if opt.has("press") {
         a.push(VtkArray::new("Press", VtkData::F32(s.press.clone())));
+    }
+    if opt.has("vor") {
+        a.push(VtkArray::new("Vor", VtkData::F32x3(s.vor.clone())));
     }
     if opt.has("type") {
         a.push(VtkArray::new(
@@ -230,6 +239,9 @@ pub fn csv_text(s: &Selection, opt: &Options) -> String {
     if opt.has("press") {
         t.push_str("Press [Pa];");
     }
+    if opt.has("vor") {
+        t.push_str("Vor.x [1/s];Vor.y [1/s];Vor.z [1/s];");
+    }
     if opt.has("type") {
         t.push_str("Type;");
     }
@@ -268,6 +280,11 @@ pub fn csv_text(s: &Selection, opt: &Options) -> String {
         }
         if opt.has("press") {
             f(&mut t, s.press[i]);
+        }
+        if opt.has("vor") {
+            for c in 0..3 {
+                f(&mut t, s.vor[i][c]);
+            }
         }
         if opt.has("type") {
             let _ = write!(t, "{};", s.kind[i].code());
