@@ -158,6 +158,14 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     log.line(format!("Loaded particles: {}", kint(solver.np() as u64)));
     log.line(format!("**{}-Simulation parameters:", if sc.dim == crate::scene::Dim::D2 { "2D" } else { "3D" }));
     log.block(&sc.to_string());
+    if !sc.acc_inputs.is_empty() {
+        log.line("AccInput configuration:".to_string());
+        for (k, a) in sc.acc_inputs.iter().enumerate() {
+            for l in a.describe(k) {
+                log.line(l);
+            }
+        }
+    }
     if let Some(c) = &sc.savedt {
         let end = c.finish.map_or("END".to_string(), |f| format!("{f:.6}"));
         log.line("SaveDt configuration:".to_string());

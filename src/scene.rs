@@ -219,6 +219,8 @@ pub struct Scene {
     pub min_fluid_stop: f64,
     /// Notes for Run.out: case features that are read but not modelled (gauges, ...).
     pub notes: Vec<String>,
+    /// `<special><accinputs>` (empty: no imposed acceleration, no per-step work).
+    pub acc_inputs: Vec<crate::solver::accinput::AccInput>,
     /// `<special><savedt>` (None: no dt statistics are kept).
     pub savedt: Option<crate::case::special::SaveDt>,
     /// `<special><gauges>`, resolved (empty: no gauge work at all).
@@ -264,6 +266,29 @@ fn scene_motion(case: &Case, ps: &ParticleSet) -> Result<Option<SceneMotion>> {
         }
     }
     Ok(Some(SceneMotion { motion: m.clone(), dir: case.dir.clone(), blocks }))
+}
+
+/// Each `<accinput>` with the Idp ranges of its mkfluid blocks (JDsAccInput::Init refuses an
+/// mk that has no fluid, or one given twice).
+fn acc_inputs(case: &Case, ps: &ParticleSet) -> Result<Vec<crate::solver::accinput::AccInput>> {
+    let mut seen = Vec::new();
+    let mut out = Vec::new();
+    for def in &case.special.accinputs {
+        let mut ids = Vec::new();
+        for &mk in &def.mkfluid {
+            if seen.contains(&mk) {
+                bail!("{}: <accinput>: an input already exists for mkfluid={mk}", case.file.display());
+            }
+            seen.push(mk);
+            let blocks: Vec<_> = ps.blocks.iter().filter(|b| b.kind == BlockKind::Fluid && b.mktype == mk).collect();
+            if blocks.is_empty() {
+                bail!("{}: <accinput>: the mkfluid {mk} with imposed acceleration is not present in the simulation", case.file.display());
+            }
+            ids.extend(blocks.iter().map(|b| (b.begin as u32, (b.begin + b.count) as u32)));
+        }
+        out.push(crate::solver::accinput::AccInput::new(def, ids, &case.dir)?);
+    }
+    Ok(out)
 }
 
 /// DualSPHysics' `BORDER_MAP`: the default domain is the particle box plus 0.05·h.
@@ -331,6 +356,7 @@ impl Scene {
             (None, false) => None,
         };
         let visco_time = p.visco_time.as_ref().map(|f| table(f, "Visco")).transpose()?;
+        let acc_inputs = acc_inputs(case, particles)?;
         let mut dt_min = if p.dt_min > 0.0 { p.dt_min } else { p.coef_dt_min * h / cs0 };
         let (case_min, case_max) = particles.bbox().ok_or_else(|| anyhow!("the case has no particles"))?;
         // DualSPHysics keeps KernelH in single precision; the border is computed from it.
@@ -426,6 +452,7 @@ impl Scene {
             dt_fixed,
             visco_time,
             savedt: case.special.savedt.clone(),
+            acc_inputs,
             dt_all_particles: p.dt_all_particles,
             dp: c.dp,
             h,

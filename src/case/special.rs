@@ -152,6 +152,28 @@ pub struct SaveDt {
     pub all_dt: bool,
 }
 
+/// Where an `<accinput>`'s table is: rows of time, linear and angular acceleration.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AccTable {
+    /// `<acctimes><timevalue time linx liny linz angx angy angz/>...`.
+    Inline(Vec<[f64; 7]>),
+    /// `<acctimesfile value>`, relative to the case's folder, and where it was given.
+    File(String, crate::case::Loc),
+}
+
+/// `<special><accinputs><accinput mkfluid>` (DualSPHysics' JDsAccInput): an acceleration
+/// added to the fluid of some mks over a time window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AccInput {
+    pub mkfluid: Vec<u16>,
+    pub start: f64,
+    pub end: f64,
+    pub centre: DVec3,
+    /// false: the global gravity is taken off these particles (the table is the whole acceleration).
+    pub global_gravity: bool,
+    pub table: AccTable,
+}
+
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Special {
     pub gauges: Vec<Gauge>,
@@ -161,6 +183,7 @@ pub struct Special {
     pub timeout: Vec<(f64, f64)>,
     pub outputparts: Vec<OutputFilter>,
     pub savedt: Option<SaveDt>,
+    pub accinputs: Vec<AccInput>,
 }
 
 impl Special {
@@ -180,6 +203,7 @@ impl Special {
                     }
                     s.timeout.sort_by(|a, b| a.0.total_cmp(&b.0));
                 }
+                "accinputs" => s.accinputs = read_accinputs(cx, c)?,
                 "savedt" => {
                     let flag = |n: &str| c.child(n).map_or(Ok(None), |e| cx.bool_attr(e, "value")).map(|v| v.unwrap_or(false));
                     let interval = cx.child_value(c, "interval")?.filter(|&v| v >= 0.0);
@@ -307,6 +331,57 @@ fn read_phases(cx: &mut Ctx, el: &Element) -> Result<Vec<Phase>, CaseError> {
         out.push(phase);
     }
     out.sort_by_key(|p| p.mkfluid);
+    Ok(out)
+}
+
+fn read_accinputs(cx: &mut Ctx, el: &Element) -> Result<Vec<AccInput>, CaseError> {
+    let mut out = Vec::new();
+    for c in el.children_named("accinput") {
+        if !cx.active(c)? {
+            continue;
+        }
+        if c.attr("mkbound").is_some() {
+            // DualSPHysics applies these to floating bodies only.
+            cx.unsupported(c, "<accinput mkbound> (acceleration of a floating body)", Stage::Solver);
+            continue;
+        }
+        for old in ["mkfluid", "datafile"] {
+            if let Some(e) = c.child(old) {
+                return Err(cx.err(e, format!("<{old}> inside <accinput> is the old format (DualSPHysics refuses it too): use the mkfluid attribute and <acctimesfile>")));
+            }
+        }
+        let raw = c.attr("mkfluid").ok_or_else(|| cx.err(c, "<accinput> needs mkfluid=\"...\""))?;
+        let mkfluid = super::motion::mk_list(cx, c, raw)?;
+        let time = c.child("time");
+        let start = time.map_or(Ok(0.0), |t| cx.num_or(t, "start", 0.0))?;
+        let end = time.map_or(Ok(f64::MAX), |t| cx.num_or(t, "end", f64::MAX))?;
+        let centre = cx.req_child_vec3(c, "acccentre")?;
+        let gg = c.child("globalgravity").ok_or_else(|| cx.err(c, "<accinput> needs <globalgravity value=\"0|1\">"))?;
+        let global_gravity = cx.bool_attr(gg, "value")?.ok_or_else(|| cx.err(gg, "<globalgravity> needs value"))?;
+        let table = match (c.child("acctimes"), c.child("acctimesfile")) {
+            (Some(_), Some(f)) => return Err(cx.err(f, "only one of <acctimes> and <acctimesfile> may be given")),
+            (Some(t), None) => {
+                let mut rows = Vec::new();
+                for r in t.children_named("timevalue") {
+                    let mut v = [0.0; 7];
+                    for (k, n) in ["time", "linx", "liny", "linz", "angx", "angy", "angz"].iter().enumerate() {
+                        v[k] = cx.num_or(r, n, 0.0)?;
+                    }
+                    rows.push(v);
+                }
+                if rows.len() < 2 {
+                    return Err(cx.err(t, "<acctimes> needs at least two <timevalue> rows"));
+                }
+                AccTable::Inline(rows)
+            }
+            (None, Some(f)) => {
+                let file = cx.text_attr(f, "value")?.filter(|v| !v.trim().is_empty()).ok_or_else(|| cx.err(f, "<acctimesfile> needs value=\"file\""))?;
+                AccTable::File(file.trim().to_string(), cx.loc(f))
+            }
+            (None, None) => return Err(cx.err(c, "<accinput> needs <acctimes> or <acctimesfile>")),
+        };
+        out.push(AccInput { mkfluid, start, end, centre, global_gravity, table });
+    }
     Ok(out)
 }
 

@@ -9,6 +9,7 @@
 //! relative to the grid origin, so the f32 rounding error of a pair distance is below 2⁻²⁴ of
 //! the domain size and never accumulates.
 
+pub mod accinput;
 pub mod batch;
 pub mod cells;
 pub mod dbc;
@@ -665,6 +666,10 @@ impl Solver {
             Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.grad),
             None => (self.interact)(&self.tc, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &self.ghosts),
         };
+        let f = &mut self.fluid;
+        for a in &self.scene.acc_inputs {
+            a.apply(self.time, self.scene.gravity, &f.idp, &f.pos, &f.vel, &mut f.ace);
+        }
         self.timers.forces += t0.elapsed().as_secs_f64();
         self.totals.real += c.real;
         self.totals.checked += c.checked;
