@@ -158,6 +158,12 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     log.line(format!("Loaded particles: {}", kint(solver.np() as u64)));
     log.line(format!("**{}-Simulation parameters:", if sc.dim == crate::scene::Dim::D2 { "2D" } else { "3D" }));
     log.block(&sc.to_string());
+    if !sc.init_velocity.is_empty() && opt.restart.is_none() {
+        log.line("Initialize configuration:".to_string());
+        for iv in &sc.init_velocity {
+            log.line(format!("  {}", iv.text));
+        }
+    }
     if !sc.acc_inputs.is_empty() {
         log.line("AccInput configuration:".to_string());
         for (k, a) in sc.acc_inputs.iter().enumerate() {

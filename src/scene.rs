@@ -219,6 +219,8 @@ pub struct Scene {
     pub min_fluid_stop: f64,
     /// Notes for Run.out: case features that are read but not modelled (gauges, ...).
     pub notes: Vec<String>,
+    /// `<special><initialize><fluidvelocity>`: velocities set before the first step.
+    pub init_velocity: Vec<crate::solver::initialize::InitVelocity>,
     /// `<special><accinputs>` (empty: no imposed acceleration, no per-step work).
     pub acc_inputs: Vec<crate::solver::accinput::AccInput>,
     /// `<special><savedt>` (None: no dt statistics are kept).
@@ -428,9 +430,6 @@ impl Scene {
         if !case.special.outputparts.is_empty() {
             notes.push("<special><outputparts> filters are ignored: every particle is saved".into());
         }
-        if !case.special.init_velocity.is_empty() {
-            bail!("<special><initialize> is not implemented by the rsph solver yet");
-        }
         if dim == Dim::D3 || ddt == Ddt::None {
         } else if c.gravity.x != 0.0 || c.gravity.y != 0.0 {
             notes.push("DDT Fourtakas uses only gravity z for its hydrostatic part".into());
@@ -453,6 +452,7 @@ impl Scene {
             visco_time,
             savedt: case.special.savedt.clone(),
             acc_inputs,
+            init_velocity: case.special.init_velocity.iter().map(|d| crate::solver::initialize::InitVelocity::new(d, particles)).collect(),
             dt_all_particles: p.dt_all_particles,
             dp: c.dp,
             h,

@@ -124,7 +124,8 @@ pub enum VelocityProfile {
 /// `<initialize><fluidvelocity>`: a velocity set by the solver at start.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FluidVelocityInit {
-    pub mkfluid: u16,
+    /// The mkfluid values it applies to; `None`: every fluid particle.
+    pub mkfluid: Option<Vec<u16>>,
     pub direction: DVec3,
     pub profile: VelocityProfile,
     pub onlypos: Option<(DVec3, DVec3)>,
@@ -393,7 +394,10 @@ fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<Vec<FluidVelocityInit>,
         }
         match c.name.to_ascii_lowercase().as_str() {
             "fluidvelocity" => {
-                let mkfluid = cx.req_num(c, "mkfluid")? as u16;
+                let mkfluid = match c.attr("mkfluid").map(str::trim).filter(|v| !v.is_empty()) {
+                    Some(raw) => Some(super::motion::mk_list(cx, c, raw)?),
+                    None => None,
+                };
                 let direction = cx.child_vec3(c, "direction")?.unwrap_or(DVec3::X);
                 let profile = if let Some(v) = c.child("velocity3") {
                     VelocityProfile::Parabolic {
@@ -407,7 +411,17 @@ fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<Vec<FluidVelocityInit>,
                 } else {
                     return Err(cx.err(c, "fluidvelocity needs <velocity>, <velocity2> or <velocity3>"));
                 };
-                let onlypos = cx.onlypos(c)?;
+                // JDsInitializeOp::ReadXmlOnlyPos: a limit left out is ±DBL_MAX.
+                let onlypos = match c.child("onlypos") {
+                    None => None,
+                    Some(o) => {
+                        let side = |n: &str, d: f64| -> Result<DVec3, CaseError> {
+                            let Some(e) = o.child(n) else { return Ok(DVec3::splat(d)) };
+                            Ok(DVec3::new(cx.num_or(e, "x", d)?, cx.num_or(e, "y", d)?, cx.num_or(e, "z", d)?))
+                        };
+                        Some((side("posmin", f64::NEG_INFINITY)?, side("posmax", f64::INFINITY)?))
+                    }
+                };
                 out.push(FluidVelocityInit { mkfluid, direction, profile, onlypos });
             }
             other => cx.unsupported(c, format!("<initialize><{other}> (mDBC normals)"), Stage::Solver),

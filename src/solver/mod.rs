@@ -17,6 +17,7 @@ pub mod ddt;
 pub mod eos;
 pub mod exclusion;
 pub mod forces;
+pub mod initialize;
 pub mod kernel;
 pub mod moving;
 pub mod multiphase;
@@ -461,7 +462,7 @@ impl Solver {
         Ok(s)
     }
 
-    fn build(scene: Scene, ps: &ParticleSet, phase_rho0: bool) -> Result<Solver> {
+    fn build(scene: Scene, ps: &ParticleSet, fresh: bool) -> Result<Solver> {
         let d3 = scene.dim == Dim::D3;
         let h = scene.h;
         let grid = Grid::new(scene.domain_min, scene.domain_max, 2.0 * h, d3);
@@ -512,9 +513,15 @@ impl Solver {
         };
         let mp = scene.multiphase.as_ref();
         let mut fluid = Group::from_set(ps, |k| k == BlockKind::Fluid, mp.map(|m| &m.block_phase[..]));
+        // <special><initialize>: JSph::RunInitialize skips it on a restart.
+        if fresh {
+            for iv in &scene.init_velocity {
+                iv.apply(&fluid.idp, &fluid.pos, &mut fluid.vel, &mut fluid.vel_m);
+            }
+        }
         let nn = mp.map(|m| {
             // DualSPHysics' LoadMultiphaseData: every fluid particle starts at its phase's ρ0.
-            if phase_rho0 {
+            if fresh {
                 for (r, &k) in fluid.rho.iter_mut().zip(&fluid.phase) {
                     *r = m.phases[k as usize].rho0 as f32;
                 }
