@@ -57,6 +57,13 @@ pub enum Initial {
     Velocity { mkfluid: u16, vel: DVec3, onlypos: Option<(DVec3, DVec3)> },
     /// Hydrostatic density of one fluid mk below its highest particle.
     DensityDepth { mkfluid: u16 },
+    DensityUniform { mkfluid: u16, rhop: f64, onlypos: Option<(DVec3, DVec3)> },
+    /// Density linear from `r1` at `p1` to `r2` at `p2` along p1→p2, held beyond them.
+    DensityGradient { mkfluid: u16, p1: DVec3, r1: f64, p2: DVec3, r2: f64 },
+    /// Translates the particles of one mk.
+    Move { sel: commands::MkSel, d: DVec3, at: Loc },
+    /// Rotates the particles of one mk (and their velocities) by `angle` (rad) about p1→p2.
+    RotateAxis { sel: commands::MkSel, angle: f64, p1: DVec3, p2: DVec3, at: Loc },
 }
 
 /// `<execution><particles>` as GenCase wrote it (present when reading a GenCase output).
@@ -317,9 +324,51 @@ fn read_initials(cx: &mut Ctx, el: &Element) -> Result<Vec<Initial>, CaseError> 
             continue;
         }
         match c.name.to_ascii_lowercase().as_str() {
-            "velocity" if c.child("direction").is_none() => {
+            "velocity" => {
                 let onlypos = cx.onlypos(c)?;
-                out.push(Initial::Velocity { mkfluid: cx.req_num(c, "mkfluid")? as u16, vel: cx.vec3(c)?, onlypos });
+                let vel = match c.child("direction") {
+                    None => cx.vec3(c)?,
+                    Some(d) => {
+                        if let Some(p) = c.child("velocity2").or_else(|| c.child("velocity3")) {
+                            // GenCase v5.4.354 refuses these too ("Element 'velocity2' is invalid").
+                            return Err(cx.err(p, format!("<{}> in <initials><velocity> is not read by GenCase v5.4 (use <special><initialize><fluidvelocity> for a profile)", p.name)));
+                        }
+                        let v = c.child("velocity").ok_or_else(|| cx.err(c, "<velocity> with <direction> needs <velocity v=\"...\">"))?;
+                        cx.vec3(d)?.normalize_or_zero() * cx.req_num(v, "v")?
+                    }
+                };
+                out.push(Initial::Velocity { mkfluid: cx.req_num(c, "mkfluid")? as u16, vel, onlypos });
+            }
+            "densityuniform" => {
+                let onlypos = cx.onlypos(c)?;
+                out.push(Initial::DensityUniform { mkfluid: cx.req_num(c, "mkfluid")? as u16, rhop: cx.req_num(c, "rhop")?, onlypos });
+            }
+            "densitygradient" => {
+                let end = |n: &str| -> Result<(DVec3, f64), CaseError> {
+                    let e = c.child(n).ok_or_else(|| cx.err(c, format!("<densitygradient> needs <{n} x y z rhop>")))?;
+                    Ok((cx.vec3(e)?, cx.req_num(e, "rhop")?))
+                };
+                let ((p1, r1), (p2, r2)) = (end("pos1")?, end("pos2")?);
+                out.push(Initial::DensityGradient { mkfluid: cx.req_num(c, "mkfluid")? as u16, p1, r1, p2, r2 });
+            }
+            "move" | "rotateaxis" => {
+                let sel = match (c.attr("mkfluid"), c.attr("mkbound")) {
+                    (Some(_), None) => commands::MkSel::Fluid(cx.req_num(c, "mkfluid")? as u16),
+                    (None, Some(_)) => commands::MkSel::Bound(cx.req_num(c, "mkbound")? as u16),
+                    _ => return Err(cx.err(c, format!("<{}> needs one of mkfluid or mkbound", c.name))),
+                };
+                if c.name.eq_ignore_ascii_case("move") {
+                    out.push(Initial::Move { sel, d: cx.vec3(c)?, at: cx.loc(c) });
+                } else {
+                    let a = cx.req_num(c, "angle")?;
+                    let units = c.attr("anglesunits").unwrap_or("degrees").trim().to_ascii_lowercase();
+                    let angle = match units.as_str() {
+                        "degrees" => a.to_radians(),
+                        "radians" => a,
+                        u => return Err(cx.err(c, format!("anglesunits=\"{u}\": degrees or radians"))),
+                    };
+                    out.push(Initial::RotateAxis { sel, angle, p1: cx.req_child_vec3(c, "axisp1")?, p2: cx.req_child_vec3(c, "axisp2")?, at: cx.loc(c) });
+                }
             }
             "densitydepth" => {
                 for k in c.elements() {

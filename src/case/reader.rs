@@ -87,10 +87,12 @@ impl Ctx {
     /// missing side is unbounded.
     pub fn onlypos(&self, el: &Element) -> Result<Option<(DVec3, DVec3)>, CaseError> {
         let Some(o) = el.child("onlypos") else { return Ok(None) };
-        Ok(Some((
-            self.child_vec3(o, "posmin")?.unwrap_or(DVec3::splat(f64::NEG_INFINITY)),
-            self.child_vec3(o, "posmax")?.unwrap_or(DVec3::splat(f64::INFINITY)),
-        )))
+        // A limit left out is open (±DBL_MAX, as DualSPHysics' ReadXmlOnlyPos has it).
+        let side = |n: &str, d: f64| -> Result<DVec3, CaseError> {
+            let Some(e) = o.child(n) else { return Ok(DVec3::splat(d)) };
+            Ok(DVec3::new(self.num_or(e, "x", d)?, self.num_or(e, "y", d)?, self.num_or(e, "z", d)?))
+        };
+        Ok(Some((side("posmin", f64::NEG_INFINITY)?, side("posmax", f64::INFINITY)?)))
     }
 
     /// Boolean attribute: true/false/1/0 (any case) or a `#expression`; other text is an

@@ -411,17 +411,7 @@ fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<Vec<FluidVelocityInit>,
                 } else {
                     return Err(cx.err(c, "fluidvelocity needs <velocity>, <velocity2> or <velocity3>"));
                 };
-                // JDsInitializeOp::ReadXmlOnlyPos: a limit left out is ±DBL_MAX.
-                let onlypos = match c.child("onlypos") {
-                    None => None,
-                    Some(o) => {
-                        let side = |n: &str, d: f64| -> Result<DVec3, CaseError> {
-                            let Some(e) = o.child(n) else { return Ok(DVec3::splat(d)) };
-                            Ok(DVec3::new(cx.num_or(e, "x", d)?, cx.num_or(e, "y", d)?, cx.num_or(e, "z", d)?))
-                        };
-                        Some((side("posmin", f64::NEG_INFINITY)?, side("posmax", f64::INFINITY)?))
-                    }
-                };
+                let onlypos = cx.onlypos(c)?;
                 out.push(FluidVelocityInit { mkfluid, direction, profile, onlypos });
             }
             other => cx.unsupported(c, format!("<initialize><{other}> (mDBC normals)"), Stage::Solver),

@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
-use crate::case::commands::Geometry;
+use crate::case::commands::{Geometry, MkSel};
 use crate::case::constants::{FluidExtent, RhopGradient};
 use crate::case::{Case, CaseError, Constants, Initial};
 use crate::particles::{BlockKind, MkBlock, ParticleSet};
@@ -270,23 +270,76 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
             }
         }
     }
+    // In the order given, each on the state the previous ones left (GenCase v5.4: a rotation
+    // after <velocity> turns the velocity too; onlypos and gradients see moved positions).
+    let in_sel = |ps: &ParticleSet, i: usize, sel: &MkSel| {
+        let b = &ps.blocks[ps.block[i] as usize];
+        match *sel {
+            MkSel::Fluid(m) => b.kind == BlockKind::Fluid && b.mktype == m,
+            MkSel::Bound(m) => b.kind != BlockKind::Fluid && b.mktype == m,
+            MkSel::Void => false,
+        }
+    };
+    let inside = |p: DVec3, onlypos: &Option<(DVec3, DVec3)>| onlypos.is_none_or(|(lo, hi)| p.cmpge(lo).all() && p.cmple(hi).all());
     for init in &case.initials {
         match init {
             Initial::DensityDepth { mkfluid } => {
                 column_density(canvas, &up, &ctes, &mut ps, &cell_of, Some(*mkfluid), !floating.is_empty(), &floating)
             }
             Initial::Velocity { mkfluid, vel, onlypos } => {
-                let sel: Vec<usize> = (0..n).filter(|&i| fluid_of(&ps, i, Some(*mkfluid))).collect();
-                for i in sel {
-                    let p = DVec3::from_array(ps.pos[i]);
-                    if onlypos.map_or(true, |(lo, hi)| p.cmpge(lo).all() && p.cmple(hi).all()) {
+                for i in (0..n).filter(|&i| fluid_of(&ps, i, Some(*mkfluid))).collect::<Vec<_>>() {
+                    if inside(DVec3::from_array(ps.pos[i]), onlypos) {
                         ps.vel[i] = vel.as_vec3().to_array();
                     }
                 }
             }
+            Initial::DensityUniform { mkfluid, rhop, onlypos } => {
+                for i in (0..n).filter(|&i| fluid_of(&ps, i, Some(*mkfluid))).collect::<Vec<_>>() {
+                    if inside(DVec3::from_array(ps.pos[i]), onlypos) {
+                        ps.rhop[i] = *rhop as f32;
+                    }
+                }
+            }
+            Initial::DensityGradient { mkfluid, p1, r1, p2, r2 } => {
+                let axis = *p2 - *p1;
+                let len2 = axis.length_squared();
+                for i in (0..n).filter(|&i| fluid_of(&ps, i, Some(*mkfluid))).collect::<Vec<_>>() {
+                    let t = if len2 > 0.0 { ((DVec3::from_array(ps.pos[i]) - *p1).dot(axis) / len2).clamp(0.0, 1.0) } else { 0.0 };
+                    ps.rhop[i] = (r1 + (r2 - r1) * t) as f32;
+                }
+            }
+            Initial::Move { sel, d, at } => {
+                for i in (0..n).filter(|&i| in_sel(&ps, i, sel)).collect::<Vec<_>>() {
+                    ps.pos[i] = (DVec3::from_array(ps.pos[i]) + *d).to_array();
+                }
+                check_domain(&ps, geo, at)?;
+            }
+            Initial::RotateAxis { sel, angle, p1, p2, at } => {
+                // DualSPHysics' JMatrix4::MatrixRot: a right-hand rotation by −angle about p1→p2.
+                let q = glam::DQuat::from_axis_angle((*p2 - *p1).normalize(), -angle);
+                for i in (0..n).filter(|&i| in_sel(&ps, i, sel)).collect::<Vec<_>>() {
+                    ps.pos[i] = (*p1 + q * (DVec3::from_array(ps.pos[i]) - *p1)).to_array();
+                    ps.vel[i] = (q * DVec3::from_array(ps.vel[i].map(f64::from))).as_vec3().to_array();
+                }
+                check_domain(&ps, geo, at)?;
+            }
         }
     }
     Ok((ps, ctes))
+}
+
+/// GenCase refuses particles moved out of the case's pointmin..pointmax by the initials.
+fn check_domain(ps: &ParticleSet, geo: &Geometry, at: &crate::case::Loc) -> Result<(), CaseError> {
+    let (lo, hi) = (geo.pointmin, geo.pointmax);
+    let out = ps.pos.iter().position(|p| {
+        let p = DVec3::from_array(*p);
+        let ok = |k: usize| geo.data2d && k == 1 || (p[k] >= lo[k] - 1e-9 && p[k] <= hi[k] + 1e-9);
+        !(0..3).all(ok)
+    });
+    match out {
+        None => Ok(()),
+        Some(i) => Err(CaseError::bad(at.clone(), format!("particle {i} leaves the domain pointmin..pointmax ({:?}); GenCase refuses that too", ps.pos[i]))),
+    }
 }
 
 /// Hydrostatic density below the top of each column (rhopgradient 2, and `densitydepth`
