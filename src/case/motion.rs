@@ -529,8 +529,8 @@ pub fn mk_list(cx: &Ctx, el: &Element, raw: &str) -> Result<Vec<u16>, CaseError>
             Ok(v as u16)
         };
         let (a, b) = (num(a)?, num(b)?);
-        if b < a || (b - a) > 10_000 {
-            return Err(cx.err(el, format!("mk range \"{part}\" is empty or too long")));
+        if b < a {
+            return Err(cx.err(el, format!("mk range \"{part}\" is empty")));
         }
         out.extend(a..=b);
     }
