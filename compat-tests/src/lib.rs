@@ -40,6 +40,23 @@ pub fn assert_matches_reference(out: &Path, reference: &Path, tols: &[(&str, f64
     assert!(rep.ok(), "rsph left {} beyond the tolerances", reference.display());
 }
 
+/// The step count a run folder's `Run.out` reports ("Steps of simulation....: 4,066" → 4066).
+pub fn run_steps(run_out: &Path) -> u64 {
+    let t = std::fs::read_to_string(run_out).unwrap_or_else(|e| panic!("{}: {e}", run_out.display()));
+    let l = t.lines().find(|l| l.starts_with("Steps of simulation")).unwrap_or_else(|| panic!("{}: no steps line", run_out.display()));
+    l.rsplit(' ').next().unwrap().replace(',', "").parse().expect("step count")
+}
+
+/// The largest distance between the same particle (by Idp) in two Part files.
+pub fn max_distance_by_id(a: &Path, b: &Path) -> f64 {
+    let (a, b) = (rsph::io::partdata::PartData::read(a).expect("Part file"), rsph::io::partdata::PartData::read(b).expect("Part file"));
+    let by_id: HashMap<u32, [f64; 3]> = b.idp.iter().copied().zip(b.pos.iter().copied()).collect();
+    a.idp.iter().zip(&a.pos).map(|(i, p)| {
+        let q = by_id[i];
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    }).fold(0.0, f64::max)
+}
+
 /// `(kind, mk, count)` blocks of a GenCase output xml's `<execution><particles>`.
 pub fn gencase_blocks(xml: &Path) -> anyhow::Result<Vec<(String, u16, u64)>> {
     let case = rsph::case::Case::load(xml)?;

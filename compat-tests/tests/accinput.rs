@@ -6,8 +6,7 @@
 
 use std::path::PathBuf;
 
-use compat_tests::{assert_matches_reference, rsph_cli};
-use rsph::io::partdata::PartData;
+use compat_tests::{assert_matches_reference, max_distance_by_id, rsph_cli, run_steps};
 
 fn data() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/accinput")
@@ -26,10 +25,9 @@ fn imposed_accelerations_match_dualsphysics() {
     let case = data().join("AccTank2D");
     assert_eq!(rsph_cli(&["run", case.to_str().unwrap(), out.to_str().unwrap(), "-ompthreads:2"]), 0);
     let reference = data().join("dsph54");
-    let steps = |p: PathBuf| std::fs::read_to_string(p).unwrap().lines().find(|l| l.starts_with("Steps of simulation")).unwrap().to_string();
-    let (ours, theirs) = (steps(out.join("Run.out")), steps(reference.join("Run.out")));
-    println!("rsph: {ours}\nDualSPHysics: {theirs}");
-    assert_eq!(ours.rsplit(' ').next(), theirs.rsplit(' ').next());
+    let (ours, theirs) = (run_steps(&out.join("Run.out")), run_steps(&reference.join("Run.out")));
+    println!("steps: rsph {ours}, DualSPHysics {theirs}");
+    assert_eq!(ours, theirs);
     assert_matches_reference(&out, &reference, &[("pos", 1e-4), ("vel", 1e-2), ("np", 0.0)], 1);
 
     // The same particles without the inputs end up centimetres away: the inputs are what is checked.
@@ -40,13 +38,7 @@ fn imposed_accelerations_match_dualsphysics() {
     std::fs::copy(data().join("AccTank2D.bi4"), dir.join("NoAcc.bi4")).unwrap();
     let out2 = dir.join("out");
     assert_eq!(rsph_cli(&["run", dir.join("NoAcc").to_str().unwrap(), out2.to_str().unwrap(), "-ompthreads:2"]), 0);
-    let p = PartData::read(out2.join("data/Part_0006.bi4")).unwrap();
-    let q = PartData::read(reference.join("data/Part_0006.bi4")).unwrap();
-    let by_id: std::collections::HashMap<u32, [f64; 3]> = q.idp.iter().copied().zip(q.pos.iter().copied()).collect();
-    let worst = p.idp.iter().zip(&p.pos).map(|(i, x)| {
-        let y = by_id[i];
-        ((x[0] - y[0]).powi(2) + (x[2] - y[2]).powi(2)).sqrt()
-    }).fold(0.0f64, f64::max);
+    let worst = max_distance_by_id(&out2.join("data/Part_0006.bi4"), &reference.join("data/Part_0006.bi4"));
     println!("without <accinputs>: largest distance to DualSPHysics' particles at 0.3 s {worst:.3e} m");
     assert!(worst > 1e-2, "the inputs make no difference ({worst} m)");
     let _ = std::fs::remove_dir_all(&out);

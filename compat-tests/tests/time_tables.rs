@@ -9,8 +9,8 @@
 
 use std::path::{Path, PathBuf};
 
-use compat_tests::{assert_matches_reference, rsph_cli};
-use rsph::io::partdata::{PartData, PartInfo};
+use compat_tests::{assert_matches_reference, max_distance_by_id, rsph_cli, run_steps};
+use rsph::io::partdata::PartInfo;
 
 fn data() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/time_tables")
@@ -27,17 +27,12 @@ fn run(def: &Path, out: &Path) {
     assert_eq!(rsph_cli(&["run", def.to_str().unwrap(), out.to_str().unwrap(), "-ompthreads:2"]), 0);
 }
 
-fn steps(run_out: &Path) -> String {
-    let t = std::fs::read_to_string(run_out).expect("Run.out");
-    t.lines().find(|l| l.starts_with("Steps of simulation")).expect("steps line").rsplit(' ').next().unwrap().replace(',', "")
-}
-
 #[test]
 fn dt_from_a_file_and_savedt_match_dualsphysics() {
     let out = scratch("dt");
     run(&data().join("DtTable2D_Def.xml"), &out);
     let reference = data().join("dsph54_dt");
-    let (ours, theirs) = (steps(&out.join("Run.out")), steps(&reference.join("Run.out")));
+    let (ours, theirs) = (run_steps(&out.join("Run.out")), run_steps(&reference.join("Run.out")));
     println!("steps: rsph {ours}, DualSPHysics {theirs}");
     assert_eq!(ours, theirs);
     // The dt of every step comes from the table: the same doubles. The limits dt1, dt2 and
@@ -92,7 +87,7 @@ fn visco_from_a_file_matches_dualsphysics() {
     let out = scratch("visco");
     run(&data().join("ViscoTable2D_Def.xml"), &out);
     let reference = data().join("dsph54_visco");
-    let (ours, theirs) = (steps(&out.join("Run.out")), steps(&reference.join("Run.out")));
+    let (ours, theirs) = (run_steps(&out.join("Run.out")), run_steps(&reference.join("Run.out")));
     println!("steps: rsph {ours}, DualSPHysics {theirs}");
     assert_eq!(ours, theirs);
     assert_matches_reference(&out, &reference, &[("pos", 1e-5), ("vel", 1e-3), ("np", 0.0)], 1);
@@ -105,13 +100,7 @@ fn visco_from_a_file_matches_dualsphysics() {
     std::fs::write(&def, text).unwrap();
     let out2 = dir.join("out");
     run(&def, &out2);
-    let a = PartData::read(out2.join("data/Part_0006.bi4")).unwrap();
-    let b = PartData::read(reference.join("data/Part_0006.bi4")).unwrap();
-    let by_id: std::collections::HashMap<u32, [f64; 3]> = b.idp.iter().copied().zip(b.pos.iter().copied()).collect();
-    let worst = a.idp.iter().zip(&a.pos).map(|(i, p)| {
-        let q = by_id[i];
-        ((p[0] - q[0]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-    }).fold(0.0f64, f64::max);
+    let worst = max_distance_by_id(&out2.join("data/Part_0006.bi4"), &reference.join("data/Part_0006.bi4"));
     println!("without ViscoTime: largest distance to DualSPHysics' particles {worst:.3e} m");
     assert!(worst > 1e-3, "the viscosity table makes no difference ({worst} m)");
     let _ = std::fs::remove_dir_all(&out);
