@@ -13,7 +13,7 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use crate::case::{Case, Constants, Stage};
 use crate::output::format::g;
-use crate::solver::timetable::FixedDt;
+use crate::solver::timetable::{FixedDt, TimeTable};
 use crate::io::partdata::PartData;
 use crate::particles::{BlockKind, MkBlock, ParticleSet};
 
@@ -187,9 +187,9 @@ pub struct Scene {
     pub dt_ini: f64,
     pub dt_min: f64,
     /// `DtFixed` or `DtFixedFile`: the dt of every step, instead of the variable one.
-    pub dt_fixed: Option<crate::solver::timetable::FixedDt>,
+    pub dt_fixed: Option<FixedDt>,
     /// `ViscoTime`: Visco follows this table (the viscosity of each step from its start time).
-    pub visco_time: Option<crate::solver::timetable::TimeTable>,
+    pub visco_time: Option<TimeTable>,
     pub dt_all_particles: bool,
     pub dp: f64,
     pub h: f64,
@@ -349,7 +349,7 @@ impl Scene {
         let cs0 = c.cs0;
         let dt_ini = if p.dt_ini > 0.0 { p.dt_ini } else { h / cs0 };
         let table = |(file, at): &(String, crate::case::Loc), what: &str| {
-            crate::solver::timetable::TimeTable::load(&crate::motion::datafile::resolve(&case.dir, file), what).map_err(|e| anyhow!("{at}: {e:#}"))
+            TimeTable::load(&crate::motion::datafile::resolve(&case.dir, file), what).map_err(|e| anyhow!("{at}: {e:#}"))
         };
         let dt_fixed = match (&p.dt_fixed_file, p.dt_fixed > 0.0) {
             (Some((_, at)), true) => bail!("{at}: the parameters DtFixed and DtFixedFile cannot be used at the same time"),
