@@ -134,6 +134,26 @@ pub fn report(case: &Case) -> Report {
             let _ = writeln!(s, "  {}: {k}  (output {})", g.name, g.timing.output.unwrap_or(false));
         }
     }
+    let sp = &case.special;
+    for a in &sp.accinputs {
+        let table = match &a.table {
+            crate::case::special::AccTable::Inline(r) => format!("{} inline rows", r.len()),
+            crate::case::special::AccTable::File(f, _) => format!("file {f}"),
+        };
+        let _ = writeln!(s, "AccInput on mkfluid {:?}: {table}, global gravity {}, from {} s", a.mkfluid, a.global_gravity, fmt_num(a.start));
+    }
+    for v in &sp.init_velocity {
+        let _ = writeln!(s, "Initialize: fluid velocity {:?} along {} on mkfluid {}", v.profile, v.direction, v.mkfluid.as_ref().map_or("ALL".into(), |l| format!("{l:?}")));
+    }
+    if let Some(d) = &sp.savedt {
+        let _ = writeln!(s, "SaveDt: from {} s, every {} s, fullinfo {}, alldt {}", fmt_num(d.start), d.interval.map_or("TimeOut".into(), fmt_num), d.full_info, d.all_dt);
+    }
+    if let Some((f, _)) = &case.params.dt_fixed_file {
+        let _ = writeln!(s, "DtFixedFile: {f} (dt in ms against time)");
+    }
+    if let Some((f, _)) = &case.params.visco_time {
+        let _ = writeln!(s, "ViscoTime: {f} (Visco against time)");
+    }
     let gen: Vec<_> = case.blockers(Stage::Gencase).collect();
     let sol: Vec<_> = case.blockers(Stage::Solver).collect();
     if !gen.is_empty() || !sol.is_empty() {
