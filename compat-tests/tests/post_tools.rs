@@ -550,6 +550,26 @@ fn partvtk_vorticity_matches_real_partvtk() {
 }
 
 #[test]
+fn partvtk_files_option_selects_as_partvtk() {
+    let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
+    // The data folder holds Parts 0, 25, 50, 75, 100 and 150. What the real PartVTK v5.4.266
+    // (under wine) wrote for each -files: list, with -onlytype:-all,+fixed: a list is taken in
+    // order and stops at the first absent Part.
+    let data = runs.join("dambreak2d_val_dp001/run/data");
+    let out = scratch("files");
+    for (list, want) in [("150", vec![150u32]), ("100-151", vec![100]), ("0-30", vec![0]), ("25", vec![25]), ("0,150", vec![0, 150])] {
+        let dir = out.join(list.replace(',', "_"));
+        let files = format!("-files:{list}");
+        assert_eq!(rsph(&["partvtk", "-dirin", s(&data), "-savevtk", s(&dir.join("P")), "-onlytype:-all,+fixed", &files]), 0);
+        let mut got: Vec<u32> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy()[2..6].parse().unwrap()).collect();
+        got.sort();
+        println!("-files:{list}: Parts {got:?} (PartVTK: {want:?})");
+        assert_eq!(got, want);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
 fn partvtkout_reproduces_real_partvtkout_files() {
     let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
     let data = runs.join("dambreak2d_val_dp001/run/data");

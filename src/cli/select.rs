@@ -27,6 +27,9 @@ pub struct SelectArgs {
     /// Global mk values or ranges: `1,3-5`.
     #[arg(long, value_name = "LIST")]
     pub onlymk: Option<String>,
+    /// Part numbers or ranges to process, in order, up to the first absent one: `0`, `0,150`.
+    #[arg(long, value_name = "LIST")]
+    pub files: Option<String>,
 }
 
 impl SelectArgs {
@@ -39,6 +42,7 @@ impl SelectArgs {
             s.onlytype = TypeFilter::parse(t, s.onlytype)?;
         }
         s.onlymk = self.onlymk.as_deref().map(MkFilter::parse).transpose()?;
+        s.files = self.files.as_deref().map(MkFilter::parse).transpose().map_err(|e| anyhow::anyhow!("-files: {e:#}"))?;
         Ok(s)
     }
 }

@@ -35,7 +35,7 @@ use anyhow::{bail, Context, Result};
 
 use super::points::{read_points, PointGroup};
 use super::{
-    classifier_for, data_dir, fmt_g, make_parent, numbered, parts_in_range, Classifier, Kind,
+    classifier_for, data_dir, fmt_g, make_parent, numbered, Classifier, Kind,
     MkFilter, PartSelection, TypeFilter,
 };
 use crate::io::partdata::PartData;
@@ -381,7 +381,7 @@ pub struct Summary {
 pub fn run(opt: &Options) -> Result<Summary> {
     let groups = read_points(&opt.points)?;
     let data = data_dir(&opt.sel.dirin)?;
-    let parts = parts_in_range(&data, opt.sel.first, opt.sel.last)?;
+    let parts = opt.sel.parts(&data)?;
     let mut cls: Option<Classifier> = None;
     let mut sum = Summary::default();
     let points: Vec<[f64; 3]> = groups

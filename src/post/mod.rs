@@ -295,12 +295,35 @@ pub struct PartSelection {
     pub last: Option<u32>,
     pub onlytype: TypeFilter,
     pub onlymk: Option<MkFilter>,
+    /// `-files:` Part numbers and ranges (`0`, `0,150`, `10-20`), taken in order up to the
+    /// first that has no Part file, as the real PartVTK does (`-files:0-30` on Parts 0, 25, 50
+    /// writes Part 0 only).
+    pub files: Option<MkFilter>,
 }
 
 impl PartSelection {
     /// Every Part and particle of `dirin`.
     pub fn new(dirin: impl Into<PathBuf>) -> PartSelection {
-        PartSelection { dirin: dirin.into(), filexml: None, first: None, last: None, onlytype: TypeFilter::ALL, onlymk: None }
+        PartSelection { dirin: dirin.into(), filexml: None, first: None, last: None, onlytype: TypeFilter::ALL, onlymk: None, files: None }
+    }
+
+    /// The selected Part files of the data folder `data`: `-first`/`-last`, then `-files`.
+    pub fn parts(&self, data: &Path) -> Result<Vec<(u32, PathBuf)>> {
+        let all = parts_in_range(data, self.first, self.last)?;
+        let Some(files) = &self.files else { return Ok(all) };
+        let mut out = Vec::new();
+        'list: for &(a, b) in &files.0 {
+            for n in a..=b {
+                match all.iter().find(|p| p.0 == n) {
+                    Some(p) => out.push(p.clone()),
+                    None => break 'list,
+                }
+            }
+        }
+        if out.is_empty() {
+            bail!("{}: no Part file for -files (the first listed, {}, is absent)", data.display(), files.0[0].0);
+        }
+        Ok(out)
     }
 }
 

@@ -23,7 +23,7 @@ use anyhow::{bail, Context, Result};
 
 use super::savehdf5::Series;
 use super::{
-    classifier_for, data_dir, fmt_e, fmt_g, make_parent, numbered, parts_in_range, press_of,
+    classifier_for, data_dir, fmt_e, fmt_g, make_parent, numbered, press_of,
     Classifier, Kind, MkFilter, PartSelection, TypeFilter,
 };
 use crate::io::partdata::{PartData, RHEOLOGY_ARRAYS};
@@ -312,7 +312,7 @@ pub fn run(opt: &Options) -> Result<Summary> {
     // First, so that a build without the hdf5 feature fails before reading any Part.
     let mut hdf5 = opt.savehdf5.as_deref().map(Series::create).transpose()?;
     let data = data_dir(&opt.sel.dirin)?;
-    let parts = parts_in_range(&data, opt.sel.first, opt.sel.last)?;
+    let parts = opt.sel.parts(&data)?;
     let mut cls: Option<Classifier> = None;
     let mut sum = Summary::default();
     for (num, path) in parts {
