@@ -550,6 +550,36 @@ fn partvtk_vorticity_matches_real_partvtk() {
 }
 
 #[test]
+fn measure_point_order_and_pointsdef_follow_measuretool() {
+    let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
+    let data = runs.join("dambreak3d_dp002/run/data");
+    let reference = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/measure_order");
+    let out = scratch("order");
+    // A 2 x 2 x 2 POINTSLIST (z varies fastest, then y, then x) and the -pointsdef form with a
+    // list and a single point; the real MeasureTool's CSVs (PROVENANCE.md) hold Part 0 and Part 10.
+    assert_eq!(rsph(&["measure", "-dirin", s(&data), "-points", s(&reference.join("points_2x2x2.txt")), "-onlytype:-all,+fluid", "-vars:-all,+vel.x", "-savecsv", s(&out.join("a/_P"))]), 0);
+    assert_eq!(rsph(&["measure", "-dirin", s(&data), "-first:10", "-last:10", "-pointsdef:ptls[x=0.754:0.1:2,y=0.31:0:1,z=0.02:0.02:3],pt=0.5:0.5:0.1", "-onlytype:-all,+fluid", "-vars:-all,+vel.x,+press", "-savecsv", s(&out.join("b/_P"))]), 0);
+    for (ours, theirs) in [("a/_P_Vel.x.csv", "points_2x2x2_Vel.x.csv"), ("b/_P_Vel.x.csv", "pointsdef_part10_Vel.x.csv")] {
+        let a = std::fs::read_to_string(out.join(ours)).unwrap();
+        let b = std::fs::read_to_string(reference.join(theirs)).unwrap();
+        let (la, lb): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+        // Headers (the point coordinates, in order) exactly; the values of the rows MeasureTool wrote.
+        assert_eq!(la[..4], lb[..4], "{ours}: point order differs from MeasureTool's");
+        let mut worst = 0.0f64;
+        for rb in &lb[4..] {
+            let part = rb.split(';').next().unwrap();
+            let ra = la[4..].iter().find(|l| l.split(';').next() == Some(part)).expect("same Part row");
+            for (x, y) in ra.split(';').skip(2).zip(rb.split(';').skip(2)) {
+                worst = worst.max((x.parse::<f64>().unwrap() - y.parse::<f64>().unwrap()).abs());
+            }
+        }
+        println!("{ours}: {} points in MeasureTool's order, rows {}, largest value difference {worst:.1e}", la[0].split(';').count() - 2, lb.len() - 4);
+        assert!(worst < 1e-5);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
 fn partvtk_files_option_selects_as_partvtk() {
     let Some(runs) = shared_or_skip("refdata/dsph-runs") else { return };
     // The data folder holds Parts 0, 25, 50, 75, 100 and 150. What the real PartVTK v5.4.266

@@ -15,8 +15,11 @@ pub struct Args {
     #[command(flatten)]
     pub sel: SelectArgs,
     /// Points file (POINTS, POINTSLIST, POINTSENDLIST).
-    #[arg(long, value_name = "FILE")]
-    pub points: PathBuf,
+    #[arg(long, value_name = "FILE", required_unless_present = "pointsdef")]
+    pub points: Option<PathBuf>,
+    /// Points on the command line: `pt=x:y:z,...`, `ptls[x=x0:dx:nx,y=..,z=..]`, `ptels[x=x0:dx:xf,..]`.
+    #[arg(long, value_name = "DEF", conflicts_with = "points")]
+    pub pointsdef: Option<String>,
     /// Variables: vel, vel.x, vel.y, vel.z, vel.m, rhop, press, kcorr with `+`/`-` and `all`
     /// (default vel,rhop).
     #[arg(long, allow_hyphen_values = true, value_name = "LIST")]
@@ -51,7 +54,8 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<i32> {
-    let mut o = Options::new("", a.points);
+    let mut o = Options::new("", a.points.unwrap_or_default());
+    o.pointsdef = a.pointsdef;
     o.sel = a.sel.selection()?;
     for v in &a.vars {
         let cur: Vec<&str> = o.vars.iter().map(String::as_str).collect();

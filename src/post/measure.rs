@@ -33,7 +33,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 
-use super::points::{read_points, PointGroup};
+use super::points::{parse_points, pointsdef_text, read_points, PointGroup};
 use super::{
     classifier_for, data_dir, fmt_g, make_parent, numbered, Classifier, Kind,
     MkFilter, PartSelection, TypeFilter,
@@ -59,6 +59,8 @@ pub enum KernelKind {
 pub struct Options {
     pub sel: PartSelection,
     pub points: PathBuf,
+    /// `-pointsdef:` points given on the command line, used instead of `points`.
+    pub pointsdef: Option<String>,
     /// Subset of [`KNOWN_VARS`], in that order.
     pub vars: Vec<String>,
     /// `Some(coef)` for `-elevation`; `None` = the coefficient of the dimension (0.5 3D, 0.4 2D).
@@ -79,6 +81,7 @@ impl Options {
         Options {
             sel: PartSelection::new(dirin),
             points: points.into(),
+            pointsdef: None,
             vars: DEFAULT_VARS.iter().map(|s| s.to_string()).collect(),
             elevation: None,
             kclimit: 0.5,
@@ -379,7 +382,10 @@ pub struct Summary {
 }
 
 pub fn run(opt: &Options) -> Result<Summary> {
-    let groups = read_points(&opt.points)?;
+    let groups = match &opt.pointsdef {
+        Some(d) => parse_points(&pointsdef_text(d)?)?,
+        None => read_points(&opt.points)?,
+    };
     let data = data_dir(&opt.sel.dirin)?;
     let parts = opt.sel.parts(&data)?;
     let mut cls: Option<Classifier> = None;

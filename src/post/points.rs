@@ -12,7 +12,8 @@
 //! POINTS                # explicit x y z lines until the next keyword
 //! 0.1 0 0.2
 //! ```
-//! `#` starts a comment anywhere on a line. Lists are expanded with x varying fastest, then y, then z.
+//! `#` starts a comment anywhere on a line. Lists are expanded with z varying fastest, then y, then x,
+//! as the real MeasureTool v5.4.266 orders its columns (checked under wine on 2 x 2 x 2 lists).
 //! The transforms `MOVE`, `ROTATEAXIS` and `SCALE` are refused (not implemented).
 
 use std::path::Path;
@@ -23,6 +24,69 @@ use anyhow::{bail, Context, Result};
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointGroup {
     pub points: Vec<[f64; 3]>,
+}
+
+/// MeasureTool's `-pointsdef:` (points on the command line) as the text of the equivalent
+/// points file: `pt=x:y:z` (consecutive ones form one POINTS group),
+/// `ptls[x=x0:dx:nx,y=...,z=...]` (POINTSLIST) and `ptels[x=x0:dx:xf,...]` (POINTSENDLIST),
+/// separated by commas.
+pub fn pointsdef_text(def: &str) -> Result<String> {
+    let mut out = String::new();
+    let mut rest = def.trim();
+    let mut in_points = false;
+    while !rest.is_empty() {
+        rest = rest.trim_start_matches(',').trim_start();
+        if rest.is_empty() {
+            break;
+        }
+        let lower = rest.to_ascii_lowercase();
+        if let Some(v) = lower.strip_prefix("pt=") {
+            let end = v.find(',').unwrap_or(v.len());
+            let xyz: Vec<&str> = rest[3..3 + end].split(':').collect();
+            if xyz.len() != 3 {
+                bail!("-pointsdef: pt={} needs x:y:z", &rest[3..3 + end]);
+            }
+            if !in_points {
+                out.push_str("POINTS\n");
+                in_points = true;
+            }
+            out.push_str(&format!("{} {} {}\n", xyz[0], xyz[1], xyz[2]));
+            rest = &rest[3 + end..];
+            continue;
+        }
+        let (key, n) = if lower.starts_with("ptls[") {
+            ("POINTSLIST", 5)
+        } else if lower.starts_with("ptels[") {
+            ("POINTSENDLIST", 6)
+        } else {
+            bail!("-pointsdef: {rest:?} is not pt=, ptls[...] or ptels[...]");
+        };
+        let close = rest.find(']').ok_or_else(|| anyhow::anyhow!("-pointsdef: {rest:?} has no closing ]"))?;
+        // An axis left out is one point at 0.
+        let mut axes = [if key == "POINTSLIST" { ["0", "0", "1"] } else { ["0"; 3] }; 3];
+        for item in rest[n..close].split(',').map(str::trim).filter(|t| !t.is_empty()) {
+            let (ax, vals) = item.split_once('=').ok_or_else(|| anyhow::anyhow!("-pointsdef: {item:?} is not x=a:b:c"))?;
+            let k = match ax.trim().to_ascii_lowercase().as_str() {
+                "x" => 0,
+                "y" => 1,
+                "z" => 2,
+                a => bail!("-pointsdef: unknown axis {a:?}"),
+            };
+            let v: Vec<&str> = vals.split(':').collect();
+            if v.len() != 3 {
+                bail!("-pointsdef: {item:?} needs three values a:b:c");
+            }
+            axes[k] = [v[0], v[1], v[2]];
+        }
+        // The file form: a line of begins, one of steps, one of counts (or ends).
+        out.push_str(&format!("{key}\n"));
+        for row in 0..3 {
+            out.push_str(&format!("{} {} {}\n", axes[0][row], axes[1][row], axes[2][row]));
+        }
+        in_points = false;
+        rest = &rest[close + 1..];
+    }
+    Ok(out)
 }
 
 /// Reads a points file: every point, in file order, plus the groups they came from.
@@ -110,9 +174,9 @@ pub fn parse_points(text: &str) -> Result<Vec<PointGroup>> {
                     c
                 };
                 let mut pts = Vec::with_capacity(count.iter().product());
-                for cz in 0..count[2] {
+                for cx in 0..count[0] {
                     for cy in 0..count[1] {
-                        for cx in 0..count[0] {
+                        for cz in 0..count[2] {
                             let n = [cx, cy, cz];
                             pts.push(std::array::from_fn(|k| begin[k] + step[k] * n[k] as f64));
                         }
@@ -138,6 +202,17 @@ pub fn parse_points(text: &str) -> Result<Vec<PointGroup>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pointsdef_is_the_points_file() {
+        let t = pointsdef_text("ptls[x=5:1:3,y=0:0:1,z=0.2:0.001:1000]").unwrap();
+        assert_eq!(t, "POINTSLIST\n5 0 0.2\n1 0 0.001\n3 1 1000\n");
+        let g = parse_points(&pointsdef_text("pt=1:0:2,pt=3:0:4,ptels[x=0:0.5:1,z=0:0:0]").unwrap()).unwrap();
+        assert_eq!(g.len(), 2);
+        assert_eq!(g[0].points, [[1.0, 0.0, 2.0], [3.0, 0.0, 4.0]]);
+        assert_eq!(g[1].points.len(), 3);
+        assert!(pointsdef_text("pt=1:2").is_err() && pointsdef_text("box[x=1]").is_err());
+    }
 
     #[test]
     fn real_example_file() {
