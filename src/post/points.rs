@@ -230,7 +230,9 @@ mod tests {
         let g = parse_points(t).unwrap();
         assert_eq!(g[0].points.len(), 70);
         assert_eq!(g[1].points.len(), 4 * 3);
-        assert_eq!(g[1].points[1], [0.1, 0.0, 0.0]);
+        // z varies fastest (MeasureTool's order): 3 z values per x.
+        assert_eq!(g[1].points[1], [0.0, 0.0, 0.5]);
+        assert_eq!(g[1].points[3], [0.1, 0.0, 0.0]);
         assert_eq!(g[1].points[4][2], 0.5);
         assert_eq!(g[2].points, vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
         assert!(parse_points("POINTS\n1 2\n").is_err());
