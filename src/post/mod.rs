@@ -468,10 +468,6 @@ mod tests {
     }
 
     #[test]
-    fn printf_e_matches_c() {
-    }
-
-    #[test]
     fn option_languages() {
         let f = TypeFilter::parse("-all,+fluid", TypeFilter::ALL).unwrap();
         assert_eq!(f.on, [false, false, false, true]);
