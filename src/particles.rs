@@ -55,7 +55,24 @@ pub struct ParticleSet {
     pub blocks: Vec<MkBlock>,
 }
 
+/// `[first, end)` Idp ranges of some blocks, to pick their particles out of a group by id.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct IdRanges(pub Vec<(u32, u32)>);
+
+impl IdRanges {
+    pub fn contains(&self, id: u32) -> bool {
+        self.0.iter().any(|&(lo, hi)| id >= lo && id < hi)
+    }
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
 impl ParticleSet {
+    /// The Idp ranges of the fluid blocks whose mkfluid `keep` accepts.
+    pub fn fluid_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
+        IdRanges(self.blocks.iter().filter(|b| b.kind == BlockKind::Fluid && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+    }
     pub fn len(&self) -> usize {
         self.pos.len()
     }

@@ -276,18 +276,16 @@ fn acc_inputs(case: &Case, ps: &ParticleSet) -> Result<Vec<crate::solver::accinp
     let mut seen = Vec::new();
     let mut out = Vec::new();
     for def in &case.special.accinputs {
-        let mut ids = Vec::new();
         for &mk in &def.mkfluid {
             if seen.contains(&mk) {
                 bail!("{}: <accinput>: an input already exists for mkfluid={mk}", case.file.display());
             }
             seen.push(mk);
-            let blocks: Vec<_> = ps.blocks.iter().filter(|b| b.kind == BlockKind::Fluid && b.mktype == mk).collect();
-            if blocks.is_empty() {
+            if ps.fluid_ids(|m| m == mk).is_empty() {
                 bail!("{}: <accinput>: the mkfluid {mk} with imposed acceleration is not present in the simulation", case.file.display());
             }
-            ids.extend(blocks.iter().map(|b| (b.begin as u32, (b.begin + b.count) as u32)));
         }
+        let ids = ps.fluid_ids(|m| def.mkfluid.contains(&m));
         out.push(crate::solver::accinput::AccInput::new(def, ids, &case.dir)?);
     }
     Ok(out)

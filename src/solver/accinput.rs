@@ -23,11 +23,12 @@ use anyhow::{bail, Result};
 
 use crate::case::special::{AccInput as AccInputDef, AccTable};
 use crate::motion::datafile;
+use crate::particles::IdRanges;
 
 #[derive(Debug, Clone)]
 pub struct AccInput {
-    /// `[first, end)` Idp ranges of the fluid blocks it acts on.
-    pub ids: Vec<(u32, u32)>,
+    /// The fluid blocks it acts on.
+    pub ids: IdRanges,
     pub mkfluid: Vec<u16>,
     pub start: f64,
     pub end: f64,
@@ -59,7 +60,7 @@ fn interp(times: &[f64], v: &[[f64; 6]], t: f64) -> [f64; 6] {
 
 impl AccInput {
     /// `ids`: the Idp ranges of the fluid blocks of the input's mks; `dir`: the case's folder.
-    pub fn new(def: &AccInputDef, ids: Vec<(u32, u32)>, dir: &Path) -> Result<AccInput> {
+    pub fn new(def: &AccInputDef, ids: IdRanges, dir: &Path) -> Result<AccInput> {
         let (rows, file): (Vec<[f64; 7]>, Option<PathBuf>) = match &def.table {
             AccTable::Inline(r) => (r.clone(), None),
             AccTable::File(f, at) => {
@@ -94,7 +95,7 @@ impl AccInput {
         let angular = aa.iter().any(|&x| x != 0.0);
         let c = self.centre;
         for i in 0..idp.len() {
-            if !self.ids.iter().any(|&(lo, hi)| idp[i] >= lo && idp[i] < hi) {
+            if !self.ids.contains(idp[i]) {
                 continue;
             }
             let mut x = al;
@@ -146,7 +147,7 @@ mod tests {
 
     fn input(rows: Vec<[f64; 7]>, gg: bool) -> AccInput {
         let def = AccInputDef { mkfluid: vec![0], start: 0.0, end: f64::MAX, centre: glam::DVec3::ZERO, global_gravity: gg, table: AccTable::Inline(rows) };
-        AccInput::new(&def, vec![(10, 20)], Path::new(".")).unwrap()
+        AccInput::new(&def, IdRanges(vec![(10, 20)]), Path::new(".")).unwrap()
     }
 
     #[test]

@@ -5,12 +5,12 @@
 //! (z, v) and (z2, v2), or the parabola through three points — in single precision, as there.
 
 use crate::case::special::{FluidVelocityInit, VelocityProfile};
-use crate::particles::{BlockKind, ParticleSet};
+use crate::particles::{IdRanges, ParticleSet};
 
 #[derive(Debug, Clone)]
 pub struct InitVelocity {
-    /// `[first, end)` Idp ranges of the selected fluid blocks.
-    pub ids: Vec<(u32, u32)>,
+    /// The selected fluid blocks.
+    pub ids: IdRanges,
     dir: [f32; 3],
     /// |v| = a·z² + b·z + c.
     abc: [f32; 3],
@@ -32,12 +32,7 @@ fn inverse3(m: [[f32; 3]; 3]) -> [[f32; 3]; 3] {
 
 impl InitVelocity {
     pub fn new(def: &FluidVelocityInit, ps: &ParticleSet) -> InitVelocity {
-        let ids = ps
-            .blocks
-            .iter()
-            .filter(|b| b.kind == BlockKind::Fluid && def.mkfluid.as_ref().is_none_or(|l| l.contains(&b.mktype)))
-            .map(|b| (b.begin as u32, (b.begin + b.count) as u32))
-            .collect();
+        let ids = ps.fluid_ids(|m| def.mkfluid.as_ref().is_none_or(|l| l.contains(&m)));
         let d = def.direction.as_vec3();
         let len = d.length();
         let dir = if len > 0.0 { (d / len).to_array() } else { [0.0; 3] };
@@ -62,7 +57,7 @@ impl InitVelocity {
     /// Sets the velocity of the selected particles of a fluid group (and its Verlet copy).
     pub fn apply(&self, idp: &[u32], pos: &[[f64; 3]], vel: &mut [[f32; 3]], vel_m: &mut [[f32; 3]]) {
         for i in 0..idp.len() {
-            if !self.ids.iter().any(|&(lo, hi)| idp[i] >= lo && idp[i] < hi) {
+            if !self.ids.contains(idp[i]) {
                 continue;
             }
             if let Some((lo, hi)) = self.onlypos {
@@ -93,7 +88,7 @@ mod tests {
         let ps = ParticleSet::default();
         let def = FluidVelocityInit { mkfluid: None, direction: DVec3::new(3.0, 0.0, 4.0), profile: VelocityProfile::Linear { v: 1.0, v2: 3.0, z: 0.0, z2: 1.0 }, onlypos: None };
         let mut iv = InitVelocity::new(&def, &ps);
-        iv.ids = vec![(0, 10)];
+        iv.ids = IdRanges(vec![(0, 10)]);
         let (mut v, mut vm) = (vec![[9.0f32; 3]; 2], vec![[9.0f32; 3]; 2]);
         iv.apply(&[1, 20], &[[0.0, 0.0, 0.5], [0.0; 3]], &mut v, &mut vm);
         println!("linear 1→3 over z 0→1 at z = 0.5 along (0.6, 0, 0.8): {:?}", v[0]);
