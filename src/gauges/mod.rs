@@ -31,12 +31,12 @@ pub mod swl;
 pub mod velocity;
 
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context, Result};
 
 use crate::case::special::{Gauge, GaugeKind, MassLimit};
+use crate::output::csv::CsvAppender;
 use crate::io::vtk::{write_points, VtkArray, VtkData};
 use crate::output::format::g;
 use crate::particles::{BlockKind, ParticleSet};
@@ -415,15 +415,14 @@ pub struct GaugeItem {
     output_next: f64,
     /// (time, value) of the last computation.
     pub last: Option<(f64, Measure)>,
-    rows: Vec<String>,
-    file_started: bool,
-    /// Rows written so far.
-    pub rows_written: u64,
+    /// The gauge's CSV rows.
+    pub csv: CsvAppender,
 }
 
 impl GaugeItem {
     pub fn new(config: GaugeConfig) -> GaugeItem {
-        GaugeItem { config, compute_next: 0.0, output_next: 0.0, last: None, rows: Vec::new(), file_started: false, rows_written: 0 }
+        let csv = CsvAppender::new(config.spec.csv_header());
+        GaugeItem { config, compute_next: 0.0, output_next: 0.0, last: None, csv }
     }
 
     /// `JGaugeItem::Update`: whether a step that reached `t` is measured.
@@ -447,7 +446,8 @@ impl GaugeItem {
         };
         self.last = Some((t, m));
         if tm.output && t >= self.output_next && tm.output_start <= t && t <= tm.output_end {
-            self.rows.push(self.row(t, &m));
+            let row = self.row(t, &m);
+            self.csv.rows.push(row);
             if tm.output_dt > 0.0 {
                 self.output_next = next_multiple(t, tm.output_dt);
             }
@@ -472,37 +472,13 @@ impl GaugeItem {
 
     /// Rows waiting to be written.
     pub fn pending(&self) -> usize {
-        self.rows.len()
+        self.csv.rows.len()
     }
 
     /// Appends the waiting rows to the CSV (header first, the file truncated on the first
     /// write of the run), in one write followed by a flush, so a crash leaves whole lines.
     pub fn flush(&mut self, outdir: &Path, csv_comma: bool) -> Result<()> {
-        if self.rows.is_empty() {
-            return Ok(());
-        }
-        let path = outdir.join(self.config.csv_name());
-        let mut text = String::new();
-        if !self.file_started {
-            text.push_str(self.config.spec.csv_header());
-            text.push('\n');
-        }
-        for r in &self.rows {
-            text.push_str(r);
-            text.push('\n');
-        }
-        let mut f = if self.file_started {
-            std::fs::OpenOptions::new().append(true).open(&path)
-        } else {
-            std::fs::File::create(&path)
-        }
-        .with_context(|| format!("opening {}", path.display()))?;
-        let text = crate::output::csv::with_separator(&text, csv_comma);
-        f.write_all(text.as_bytes()).and_then(|_| f.flush()).with_context(|| format!("writing {}", path.display()))?;
-        self.file_started = true;
-        self.rows_written += self.rows.len() as u64;
-        self.rows.clear();
-        Ok(())
+        self.csv.flush(&outdir.join(self.config.csv_name()), csv_comma)
     }
 
     /// `SaveVtkResult`: the last value as a one-point VTK (zeros before the first value).
@@ -625,6 +601,6 @@ impl GaugeSystem {
 
     /// The CSV files written so far (for Run.out).
     pub fn files(&self) -> Vec<String> {
-        self.items.iter().filter(|i| i.rows_written > 0).map(|i| i.config.csv_name()).collect()
+        self.items.iter().filter(|i| i.csv.rows_written > 0).map(|i| i.config.csv_name()).collect()
     }
 }

@@ -16,6 +16,48 @@ pub fn with_separator(text: &str, comma: bool) -> std::borrow::Cow<'_, str> {
     }).collect::<String>().into()
 }
 
+/// A CSV file of the run folder written in pieces: rows are queued, then appended in one write
+/// and a flush (so a crash leaves whole lines), the header first and the file truncated on the
+/// first write of the run. The gauge CSVs and SaveDt's files are written this way.
+#[derive(Debug, Clone)]
+pub struct CsvAppender {
+    head: String,
+    pub rows: Vec<String>,
+    /// Rows written so far.
+    pub rows_written: u64,
+}
+
+impl CsvAppender {
+    pub fn new(head: impl Into<String>) -> CsvAppender {
+        CsvAppender { head: head.into(), rows: Vec::new(), rows_written: 0 }
+    }
+
+    /// Appends the queued rows to `path`, with the run's field separator.
+    pub fn flush(&mut self, path: &std::path::Path, comma: bool) -> anyhow::Result<()> {
+        use anyhow::Context as _;
+        use std::io::Write as _;
+        if self.rows.is_empty() {
+            return Ok(());
+        }
+        let started = self.rows_written > 0;
+        let mut text = String::new();
+        if !started {
+            text.push_str(&self.head);
+            text.push('\n');
+        }
+        for r in &self.rows {
+            text.push_str(r);
+            text.push('\n');
+        }
+        let mut f = if started { std::fs::OpenOptions::new().append(true).open(path) } else { std::fs::File::create(path) }
+            .with_context(|| format!("opening {}", path.display()))?;
+        f.write_all(with_separator(&text, comma).as_bytes()).and_then(|_| f.flush()).with_context(|| format!("writing {}", path.display()))?;
+        self.rows_written += self.rows.len() as u64;
+        self.rows.clear();
+        Ok(())
+    }
+}
+
 pub const RUN_CSV_HEADER: &str = "#RunName;Rcode-VersionInfo;DateTime;Np;TSimul;TSeg;TTotal;MemCpu;MemGpu;MemGpuCells;Steps;GPIPS;PhysicalTime;PartFiles;PartsOut;MaxParticles;MaxCells;Hardware;RunMode;Configuration;Nbound;Nfixed;Dp;H;PartsOutRho;PartsOutVel;VA-Init;NL-Limits;NL-MakeSort;NL-SortData;NL-OutCheck;CF-PreForces;CF-PreMDBC;CF-Forces;SU-Shifting;SU-ComputeStep;SU-Floating;SU-Motion;SU-Periodic;SU-ResizeNp;SU-SavePart;SU-Chrono;SU-Moorings;SU-InOut;SU-Gauges;SU-FlexStruc";
 
 pub const PARTS_CSV_HEADER: &str = "Part;TimeStep [s];Steps;DTsMin;PartRuntime [s];NpSave;NpSim;NpNew;NpOut;NctSim;NpAlloc [X];NctAlloc [X];SimRuntime [s];NpbSim;NpfSim;NpNormal;NpOutPos;NpOutRho;NpOutMov;DtMin [s];DtMax [s];MemCPU [MiB];MemGPU [MiB];MemGPU_Cells [MiB];NpAlloc;NctAlloc";

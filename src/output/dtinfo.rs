@@ -17,11 +17,11 @@
 //! FlexStrucDtMax header and the FlexStrucDtMax values under VelMax's; rsph writes each under
 //! its own header.
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
+use super::csv::CsvAppender;
 use super::format::fmt_e;
 use crate::case::special::SaveDt;
 use crate::solver::DtEval;
@@ -68,38 +68,6 @@ impl Row {
     }
 }
 
-/// One CSV file appended to at each Part, header first (truncated on the first write).
-#[derive(Debug)]
-struct Appender {
-    path: PathBuf,
-    head: String,
-    rows: Vec<String>,
-    started: bool,
-}
-
-impl Appender {
-    fn flush(&mut self, comma: bool) -> Result<()> {
-        if self.rows.is_empty() {
-            return Ok(());
-        }
-        let mut text = String::new();
-        if !self.started {
-            text.push_str(&self.head);
-            text.push('\n');
-        }
-        for r in self.rows.drain(..) {
-            text.push_str(&r);
-            text.push('\n');
-        }
-        let mut f = if self.started { std::fs::OpenOptions::new().append(true).open(&self.path) } else { std::fs::File::create(&self.path) }
-            .with_context(|| format!("opening {}", self.path.display()))?;
-        // One write, so a crash leaves whole lines.
-        f.write_all(super::csv::with_separator(&text, comma).as_bytes()).and_then(|_| f.flush()).with_context(|| format!("writing {}", self.path.display()))?;
-        self.started = true;
-        Ok(())
-    }
-}
-
 #[derive(Debug)]
 pub struct DtRecorder {
     start: f64,
@@ -109,8 +77,8 @@ pub struct DtRecorder {
     comma: bool,
     last_interval: u64,
     open: Option<Row>,
-    info: Appender,
-    all: Option<Appender>,
+    info: (PathBuf, CsvAppender),
+    all: Option<(PathBuf, CsvAppender)>,
 }
 
 impl DtRecorder {
@@ -125,8 +93,8 @@ impl DtRecorder {
             comma,
             last_interval: 0,
             open: None,
-            info: Appender { path: outdir.join(FILE), head, rows: Vec::new(), started: false },
-            all: cfg.all_dt.then(|| Appender { path: outdir.join(FILE_ALL), head: "Time [s];Dtf [s]".into(), rows: Vec::new(), started: false }),
+            info: (outdir.join(FILE), CsvAppender::new(head)),
+            all: cfg.all_dt.then(|| (outdir.join(FILE_ALL), CsvAppender::new("Time [s];Dtf [s]"))),
         }
     }
 
@@ -142,30 +110,31 @@ impl DtRecorder {
         self.last_interval = interval;
         let d = &e.dt;
         Row::add(&mut self.open, t, [d.dt, d.dt1, d.dt2, d.dt3, e.ace_max, e.visc_dt_max, 0.0, e.vel_max]);
-        if let Some(a) = &mut self.all {
+        if let Some((_, a)) = &mut self.all {
             a.rows.push(format!("{};{}", fmt_e(t, 20, 12), fmt_e(d.dt, 20, 12)));
         }
     }
 
     fn close_row(&mut self) {
         if let Some(r) = self.open.take() {
-            self.info.rows.push(r.line(self.full));
+            self.info.1.rows.push(r.line(self.full));
         }
     }
 
     /// At every Part and at the end: the open row is closed and everything is written.
     pub fn save_part(&mut self) -> Result<()> {
         self.close_row();
-        self.info.flush(self.comma)?;
-        if let Some(a) = &mut self.all {
-            a.flush(self.comma)?;
+        self.info.1.flush(&self.info.0, self.comma)?;
+        if let Some((path, a)) = &mut self.all {
+            a.flush(path, self.comma)?;
         }
         Ok(())
     }
 
     /// The files written so far (for Run.out).
     pub fn files(&self) -> Vec<&'static str> {
-        [(FILE, self.info.started), (FILE_ALL, self.all.as_ref().is_some_and(|a| a.started))].into_iter().filter(|f| f.1).map(|f| f.0).collect()
+        let written = |a: &CsvAppender| a.rows_written > 0;
+        [(FILE, written(&self.info.1)), (FILE_ALL, self.all.as_ref().is_some_and(|a| written(&a.1)))].into_iter().filter(|f| f.1).map(|f| f.0).collect()
     }
 }
 
