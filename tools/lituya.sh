@@ -12,9 +12,9 @@ out=${2:-out/lituya_dp$dp}
 cargo build --release --quiet
 rsph=target/release/rsph
 "$rsph" run xml-cases/Lituya2D/Lituya2D_Def.xml "$out" -dp:"$dp"
-# The opposite slope from its toe (1172, -122) to its top (1914, 620); the slide's mass below
+# The opposite slope from its toe (1172, -122) to its top (2294, 1000); the slide's mass below
 # z = -100 m is the part that reached the basin floor; x = 122 is the slide slope's toe.
-"$rsph" landslide -dirin "$out" -slidemk:2 -watermk:1 -runup:1172,-122,1914,620 -belowz:-100 \
+"$rsph" landslide -dirin "$out" -slidemk:2 -watermk:1 -runup:1172,-122,2294,1000 -belowz:-100 \
     -section:122 -savecsv "$out/post/Lituya" > "$out/post_landslide.txt"
 "$rsph" plot "$out/GaugesSWL_x885.csv:time:swlz" --label "rsph dp $dp" --title "Lituya2D: water surface at x = 885 m" \
     --ylabel "surface elevation (m)" -o "$out/post/gauge_x885.png" > /dev/null

@@ -785,7 +785,7 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs at a time (default: the number of cores)")
     ap.add_argument("--rsph", default=None, help="the rsph binary (default target/release/rsph of this repository, else rsph on PATH)")
     ap.add_argument("--gauge", help="name of the <swl> gauge (default: the case's first)")
-    ap.add_argument("--runup", default="1172,-122,1914,620", help="slope line x0,z0,x1,z1 for the run-up (default Lituya2D's)")
+    ap.add_argument("--runup", default="1172,-122,2294,1000", help="slope line x0,z0,x1,z1 for the run-up (default Lituya2D's)")
     ap.add_argument("--slidemk", help="global mk of the slide (default: --phase + 1)")
     ap.add_argument("--watermk", default="1", help="global mk of the water (default 1)")
     ap.add_argument("--belowz", type=float, default=-100.0, help="height for the slide fraction below (default -100)")

@@ -21,7 +21,7 @@
         <geometry>
             <definition dp="8" units_comment="metres (m)">
                 <pointmin x="-800" y="0" z="-160" />
-                <pointmax x="2000" y="0" z="800" />
+                <pointmax x="2400" y="0" z="1100" />
             </definition>
             <commands>
                 <mainlist>
@@ -75,15 +75,15 @@
                         <point x="#1172+Bt" y="1" z="#-122-Bt" />
                         <point x="#122-Bt" y="1" z="#-122-Bt" />
                     </drawprism>
-                    <!-- Opposite slope, 45 degrees, from x = 1172 up to z = 620 (run-up 524 m measured) -->
+                    <!-- Opposite slope, 45 degrees, from x = 1172 up to z = 1000 (run-up 524 m measured; a thin sheet climbs far higher at coarse dp) -->
                     <drawprism>
                         <point x="1172" y="-1" z="-122" />
-                        <point x="1914" y="-1" z="620" />
-                        <point x="1914" y="-1" z="#620-Bt" />
+                        <point x="2294" y="-1" z="1000" />
+                        <point x="2294" y="-1" z="#1000-Bt" />
                         <point x="1172" y="-1" z="#-122-Bt" />
                         <point x="1172" y="1" z="-122" />
-                        <point x="1914" y="1" z="620" />
-                        <point x="1914" y="1" z="#620-Bt" />
+                        <point x="2294" y="1" z="1000" />
+                        <point x="2294" y="1" z="#1000-Bt" />
                         <point x="1172" y="1" z="#-122-Bt" />
                     </drawprism>
                     <shapeout file="Basin" />
