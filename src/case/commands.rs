@@ -507,11 +507,14 @@ impl<'a> CommandReader<'a> {
         Ok(())
     }
 
-    /// `newvar a="expr" b="expr"`: every non-hidden attribute but comments defines a variable.
+    /// `newvar a="expr" b="expr"`: every attribute but `_rem` and `_print` defines a variable.
+    /// GenCase v5.4 evaluates all the others, `_`-prefixed and `comment` ones too (a
+    /// `comment="some text"` there stops it with "The variable 'sometext' does not exist"), so
+    /// such a case is refused here as there, not read with the comment dropped.
     fn vars(&mut self, c: &Element, strings: bool) -> Result<(), CaseError> {
         let konst = c.name.to_ascii_lowercase().ends_with("cte");
         let setting = c.name.to_ascii_lowercase().starts_with("set");
-        for a in c.attrs.iter().filter(|a| !a.name.starts_with('_') && a.name != "comment" && a.name != "units_comment") {
+        for a in c.attrs.iter().filter(|a| a.name != "_rem" && a.name != "_print") {
             let value = if strings {
                 ExprValue::Str(self.cx.text_attr(c, &a.name)?.unwrap_or_default())
             } else {

@@ -485,6 +485,20 @@ mod tests {
     }
 
     #[test]
+    fn newvar_attributes_are_variables_but_rem_and_print() {
+        // GenCase v5.4 (checked under wine): `_rem` and `_print` are skipped, every other
+        // attribute is an expression, so a comment text is an unknown variable there.
+        let with = |attr: &str| REAL.replace("<setmkbound mk=\"0\" />", &format!("<newvar W=\"#2*Dp\" {attr} /><setmkbound mk=\"0\" />"));
+        for ok in ["_rem=\"Wall thickness\"", "_print=\"1\"", "_zz=\"2\""] {
+            load_str(&with(ok)).unwrap_or_else(|e| panic!("{ok}: {e}"));
+        }
+        for bad in ["comment=\"Wall thickness\"", "_comment=\"Wall thickness\"", "units_comment=\"m\""] {
+            let e = load_str(&with(bad)).expect_err(bad).to_string();
+            assert!(e.contains("t_Def.xml:") && e.contains("newvar") && e.contains("comment"), "{bad}: {e}");
+        }
+    }
+
+    #[test]
     fn motion_summary_lists_each_chain() {
         let c = load_str(include_str!("../../xml-cases/CaseMotion2D/CaseMotion2D_Def.xml")).unwrap();
         let s = c.motion.summary();

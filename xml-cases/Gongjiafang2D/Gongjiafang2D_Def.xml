@@ -28,7 +28,7 @@
             </definition>
             <commands>
                 <mainlist>
-                    <newvar Bn="#3*Dp" comment="Wall thickness across each wall (its normal): 3 particles, beyond the kernel's 2h = 2.83 dp" />
+                    <newvar Bn="#3*Dp" _rem="Wall thickness across each wall (its normal): 3 particles, beyond the kernel's 2h = 2.83 dp" />
                     <setshapemode>actual | bound</setshapemode>
                     <setdrawmode mode="full" />
                     <setmkfluid mk="0" />

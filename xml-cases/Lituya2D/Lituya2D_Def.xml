@@ -25,7 +25,7 @@
             </definition>
             <commands>
                 <mainlist>
-                    <newvar Bt="#4*Dp" comment="Wall thickness measured vertically: 4 particles in every column (2.8 dp across a 45 degree slope, beyond the kernel's 2h = 2.83 dp)" />
+                    <newvar Bt="#4*Dp" _rem="Wall thickness measured vertically: 4 particles in every column (2.8 dp across a 45 degree slope, beyond the kernel's 2h = 2.83 dp)" />
                     <setshapemode>actual | bound</setshapemode>
                     <setdrawmode mode="full" />
                     <setmkfluid mk="0" />
