@@ -7,6 +7,8 @@
 //! Dominguez, Crespo, Gomez-Gesteira, Marongiu, "Neighbour lists in smoothed particle
 //! hydrodynamics", Int. J. Numer. Meth. Fluids 67 (2011) 2026–2042.
 
+use rayon::prelude::*;
+
 /// The grid: origin (the domain minimum), cell size and number of cells per axis.
 #[derive(Debug, Clone)]
 pub struct Grid {
@@ -201,14 +203,29 @@ impl Spans {
 /// `ncells` (the "out" marker) sort to the end and are not part of any cell. Fills
 /// `begin` (begin[c]..begin[c+1] are cell c's particles for c ≤ ncells, so begin[ncells] is the
 /// number of particles kept) and `perm` (new index -> old index). Reuses the buffers' memory.
-pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &mut Vec<u32>) {
+///
+/// Returns how many of cells 0..ncells hold particles. The prefix sum runs over the cells
+/// from the first to the last occupied one only, the table beyond them is a fill: a serial
+/// prefix over every cell of a tall, mostly empty domain (a landslide basin with the air
+/// above it) was most of the sort's time.
+pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &mut Vec<u32>) -> usize {
     begin.clear();
     begin.resize(ncells + 3, 0);
+    let (mut lo, mut hi, mut used) = (usize::MAX, 0, 0);
     for &c in cell {
-        begin[c as usize + 2] += 1;
+        let c = c as usize;
+        let e = &mut begin[c + 2];
+        used += (*e == 0 && c < ncells) as usize;
+        *e += 1;
+        (lo, hi) = (lo.min(c), hi.max(c));
     }
-    for k in 2..begin.len() {
-        begin[k] += begin[k - 1];
+    if lo <= hi {
+        let mut run = 0u32;
+        for e in &mut begin[lo + 2..=hi + 2] {
+            run += *e;
+            *e = run;
+        }
+        begin[hi + 3..].fill(run);
     }
     perm.clear();
     perm.resize(cell.len(), 0);
@@ -218,14 +235,20 @@ pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &m
         perm[*slot as usize] = i as u32;
         *slot += 1;
     }
+    used
 }
 
-/// Applies `perm` (new -> old) to `v`, using `tmp` as scratch (no allocation once warm).
-pub fn permute<T: Copy>(v: &mut Vec<T>, perm: &[u32], tmp: &mut Vec<T>) {
+/// Applies `perm` (new -> old) to `v`, using `tmp` as scratch (no allocation once warm), in
+/// parallel: a gather, every element written once.
+pub fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[u32], tmp: &mut Vec<T>) {
     tmp.clear();
-    tmp.extend(perm.iter().map(|&o| v[o as usize]));
+    let src = &v[..];
+    tmp.par_extend(perm.par_iter().with_min_len(PAR_MIN).map(|&o| src[o as usize]));
     std::mem::swap(v, tmp);
 }
+
+/// Elements per task of the sorts' parallel loops (below it a loop stays on one thread).
+pub const PAR_MIN: usize = 4096;
 
 /// O(N²) reference: for each point, the indices of points within `radius` (itself excluded
 /// when at distance < 1e-18), sorted. Used by tests only.
@@ -316,5 +339,27 @@ mod tests {
         counting_sort(&cells, 3, &mut b, &mut p);
         assert_eq!(p, vec![1, 5, 3, 0, 2, 4]);
         assert_eq!(&b[..4], &[0, 2, 3, 5]);
+    }
+
+    #[test]
+    fn begin_table_of_a_band_of_cells_is_the_full_prefix() {
+        // Particles in cells 40..60 of 100 (and two out), as a basin under a tall empty
+        // domain: the table outside the band must still be 0 before it and the total after.
+        let nc = 100;
+        let mut seed = 3u64;
+        let mut cells: Vec<u32> = (0..500).map(|_| 40 + (lcg(&mut seed) * 20.0) as u32).collect();
+        cells.extend([nc as u32, nc as u32]);
+        let (mut b, mut p) = (vec![7; 5], Vec::new());
+        let used = counting_sort(&cells, nc, &mut b, &mut p);
+        let mut want = vec![0u32; nc + 3];
+        for c in 0..=nc + 1 {
+            want[c + 1] = want[c] + cells.iter().filter(|&&x| x as usize == c).count() as u32;
+        }
+        want[nc + 2] = want[nc + 1];
+        assert_eq!(b, want);
+        assert_eq!(used, (0..nc).filter(|&c| want[c + 1] > want[c]).count());
+        assert_eq!(b[nc], 500, "kept");
+        assert_eq!(counting_sort(&[], nc, &mut b, &mut p), 0);
+        assert!(b.iter().all(|&x| x == 0) && b.len() == nc + 3);
     }
 }

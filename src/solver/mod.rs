@@ -38,6 +38,7 @@ pub mod vmath;
 use std::time::Instant;
 
 use anyhow::{bail, Result};
+use rayon::prelude::*;
 
 use crate::particles::{BlockKind, ParticleSet};
 use crate::scene::{Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
@@ -81,6 +82,8 @@ pub struct Group {
     pub grad: Vec<Sym>,
     /// Multiphase only (fluid group; empty otherwise): phase index per particle.
     pub phase: Vec<u8>,
+    /// Cells holding particles of the group, from its last sort.
+    pub cells_used: usize,
 }
 
 impl Group {
@@ -111,15 +114,38 @@ impl Group {
         g.pos_m.copy_from_slice(&g.pos);
         g
     }
-    /// Stores particle `i`'s new state, reached by the displacement `dx`, and flags it when
-    /// that state puts it out of the run (domain, density, movement) or shows it diverged:
-    /// the last act of every integrator's fluid update.
-    #[inline]
-    pub(crate) fn commit(&mut self, i: usize, pos: [f64; 3], vel: [f32; 3], rho: f32, dx: [f64; 3], lim: &Limits) {
-        self.pos[i] = pos;
-        self.vel[i] = vel;
-        self.rho[i] = rho;
-        self.motive[i] = lim.motive(pos, vel, dx, rho);
+    /// The integrators' arrays cut into runs of `chunk` particles, for a parallel update.
+    pub(crate) fn rows(&mut self, chunk: usize) -> Vec<Rows<'_>> {
+        let mut out = Vec::with_capacity(self.len().div_ceil(chunk));
+        let (mut pos, mut vel, mut rho) = (&mut self.pos[..], &mut self.vel[..], &mut self.rho[..]);
+        let (mut pos_m, mut vel_m, mut rho_m) = (&mut self.pos_m[..], &mut self.vel_m[..], &mut self.rho_m[..]);
+        let (mut motive, mut ace, mut ar) = (&mut self.motive[..], &self.ace[..], &self.ar[..]);
+        let mut start = 0;
+        fn cut<'a, T>(v: &mut &'a mut [T], k: usize) -> &'a mut [T] {
+            let k = k.min(v.len());
+            let (a, b) = std::mem::take(v).split_at_mut(k);
+            *v = b;
+            a
+        }
+        while !pos.is_empty() {
+            let k = chunk.min(pos.len());
+            let (a, b) = (ace.split_at(k.min(ace.len())), ar.split_at(k.min(ar.len())));
+            (ace, ar) = (a.1, b.1);
+            out.push(Rows {
+                start,
+                pos: cut(&mut pos, k),
+                vel: cut(&mut vel, k),
+                rho: cut(&mut rho, k),
+                pos_m: cut(&mut pos_m, k),
+                vel_m: cut(&mut vel_m, k),
+                rho_m: cut(&mut rho_m, k),
+                motive: cut(&mut motive, k),
+                ace: a.0,
+                ar: b.0,
+            });
+            start += k;
+        }
+        out
     }
 
     fn resize_aux(&mut self) {
@@ -133,6 +159,40 @@ impl Group {
         self.shift.resize(n, [0.0; 4]);
     }
 }
+
+/// Particles `start..start + len` of a group: what an integrator reads and writes.
+pub(crate) struct Rows<'a> {
+    pub start: usize,
+    pub pos: &'a mut [[f64; 3]],
+    pub vel: &'a mut [[f32; 3]],
+    pub rho: &'a mut [f32],
+    pub pos_m: &'a mut [[f64; 3]],
+    pub vel_m: &'a mut [[f32; 3]],
+    pub rho_m: &'a mut [f32],
+    pub motive: &'a mut [u8],
+    pub ace: &'a [[f32; 3]],
+    pub ar: &'a [f32],
+}
+
+impl Rows<'_> {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// Stores particle `i`'s new state, reached by the displacement `dx`, and flags it when
+    /// that state puts it out of the run (domain, density, movement) or shows it diverged:
+    /// the last act of every integrator's fluid update.
+    #[inline]
+    pub fn commit(&mut self, i: usize, pos: [f64; 3], vel: [f32; 3], rho: f32, dx: [f64; 3], lim: &Limits) {
+        self.pos[i] = pos;
+        self.vel[i] = vel;
+        self.rho[i] = rho;
+        self.motive[i] = lim.motive(pos, vel, dx, rho);
+    }
+}
+
+/// Particles per task of the integrators' parallel loops: a few microseconds of work each.
+pub(crate) const ROWS: usize = 4096;
 
 /// Scratch buffers reused by every sort (no allocation per step once warm).
 #[derive(Debug, Default)]
@@ -153,7 +213,7 @@ struct Nn {
     consts: NnConsts,
     interact: NnInteractFn,
     taits: Vec<Tait>,
-    grad: Vec<Sym>,
+    scratch: multiphase::Scratch,
 }
 
 /// Wall-clock time spent per phase, s (Run.out / Run.csv timers).
@@ -283,7 +343,7 @@ fn interact<I: Isa, const D3: bool, K: Kernel, V: ViscoTerm + Make, D: DdtTerm +
 }
 
 /// One multiphase interaction of the whole system: the instance chosen for the scene.
-type NnInteractFn = fn(&NnConsts, f64, &PairConsts, &Grid, &mut Group, &mut Group, &mut GhostGroups, &mut Vec<Sym>) -> Counts;
+type NnInteractFn = fn(&NnConsts, f64, &PairConsts, &Grid, &mut Group, &mut Group, &mut GhostGroups, &mut multiphase::Scratch) -> Counts;
 
 fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     nc: &NnConsts,
@@ -293,16 +353,17 @@ fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: 
     fl: &mut Group,
     bd: &mut Group,
     gh: &mut GhostGroups,
-    grad: &mut Vec<Sym>,
+    scratch: &mut multiphase::Scratch,
 ) -> Counts {
     let k = K::new(h, D3);
+    let multiphase::Scratch { grad, pairs } = scratch;
     let n = fl.len();
     if SPH {
         grad.clear();
         grad.resize(n, [0.0; 6]);
     }
     let out = Pass1Out { ace: &mut fl.ace, ar: &mut fl.ar, shift: &mut fl.shift, grad: if SPH { &mut grad[..] } else { &mut [] } };
-    let mut c = multiphase::pass1::<I, D3, SPH, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out);
+    let mut c = multiphase::pass1::<I, D3, SPH, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out, if SPH { Some(&mut *pairs) } else { None });
     if SPH {
         let hot = &mut fl.hot;
         hot.eta.resize(n, 0.0);
@@ -312,7 +373,7 @@ fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: 
         if !gh.fluid.hot.is_empty() {
             gh.fluid.refresh_eta_tau(&fl.hot);
         }
-        multiphase::pass2::<I, D3, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, &mut fl.ace);
+        multiphase::pass2::<I, D3, CONSTEQ, K>(&k, nc, &fl.hot, &bd.hot, gh, pairs, &mut fl.ace);
     }
     // The wall's continuity is the Newtonian one; DualSPHysics uses MassFluid there for
     // every phase (InteractionForcesBound_NN_*).
@@ -360,7 +421,7 @@ fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: 
     let n = fl.len();
     let (mut ace, mut ar, mut sh, mut grad) = (vec![[0.0f32; 3]; n], vec![0.0f32; n], vec![[0.0f32; 4]; n], vec![[0.0f32; 6]; n]);
     let out = Pass1Out { ace: &mut ace, ar: &mut ar, shift: &mut sh, grad: &mut grad };
-    multiphase::pass1::<Base, D3, true, false, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out);
+    multiphase::pass1::<Base, D3, true, false, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out, None);
     let mut eta = vec![0.0f32; n];
     multiphase::particle_eta::<Base, false>(nc, &grad, &fl.hot.phase, &mut eta, &mut [], false);
     let gd: Vec<f32> = grad.iter().map(|g| velgrad::shear_rate(&velgrad::sph_strain(g))).collect();
@@ -577,7 +638,7 @@ impl Solver {
                 published: m.law == HbpLaw::Published,
                 split: m.splits_plastic_stress(),
             };
-            Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), grad: Vec::new() }
+            Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), scratch: Default::default() }
         });
         if nn.is_none() {
             if let Viscosity::LaminarSps { .. } = scene.visco {
@@ -678,7 +739,7 @@ impl Solver {
             self.periodicity.build(&self.search, &self.fluid.pos, &self.fluid.hot, &mut self.ghosts.fluid);
             self.periodicity.build(&self.search, &self.bound.pos, &self.bound.hot, &mut self.ghosts.bound);
         }
-        self.cells_used = count_used(&self.fluid.begin) + count_used(&self.bound.begin);
+        self.cells_used = self.fluid.cells_used + self.bound.cells_used;
         self.timers.cells += (t1 - t0).as_secs_f64();
         self.timers.pre_forces += t1.elapsed().as_secs_f64();
         Ok(())
@@ -687,7 +748,7 @@ impl Solver {
     fn interaction(&mut self) -> Counts {
         let t0 = Instant::now();
         let c = match &mut self.nn {
-            Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.grad),
+            Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.scratch),
             None => (self.interact)(&self.tc, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &self.ghosts),
         };
         let f = &mut self.fluid;
@@ -972,7 +1033,7 @@ impl Solver {
                 + g.phase.capacity() * 2
                 + g.hot.eta.capacity() * 4
         };
-        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.grad.capacity() * 24)
+        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.scratch.grad.capacity() * 24 + n.scratch.pairs.bytes())
     }
 
     /// Excluded particles since the last call.
@@ -1046,18 +1107,13 @@ pub struct Snapshot {
     pub nn: Option<NnSnapshot>,
 }
 
-fn count_used(begin: &[u32]) -> usize {
-    // begin has ncells+3 entries; cells 0..ncells.
-    let nc = begin.len().saturating_sub(3);
-    (0..nc).filter(|&c| begin[c + 1] > begin[c]).count()
-}
 
 /// Sorts a group by cell (stable), moving particles with a non-zero motive to `out`.
 fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutParticle>) {
     let nc = grid.ncells();
     s.cell.clear();
-    s.cell.extend(g.pos.iter().zip(&g.motive).map(|(&p, &m)| if m != 0 { nc as u32 } else { grid.index(grid.coords(p)) as u32 }));
-    cells::counting_sort(&s.cell, nc, &mut g.begin, &mut s.perm);
+    s.cell.par_extend(g.pos.par_iter().zip(&g.motive).with_min_len(cells::PAR_MIN).map(|(&p, &m)| if m != 0 { nc as u32 } else { grid.index(grid.coords(p)) as u32 }));
+    g.cells_used = cells::counting_sort(&s.cell, nc, &mut g.begin, &mut s.perm);
     let keep = g.begin[nc] as usize;
     cells::permute(&mut g.idp, &s.perm, &mut s.t_u32);
     cells::permute(&mut g.pos, &s.perm, &mut s.t_f64x3);
@@ -1111,12 +1167,12 @@ fn build_hot(grid: &Grid, tait: &Tait, phase_taits: &[Tait], g: &mut Group, tens
     h.vx.clear();
     h.vy.clear();
     h.vz.clear();
-    h.x.extend(g.pos.iter().map(|p| (p[0] - o[0]) as f32));
-    h.y.extend(g.pos.iter().map(|p| (p[1] - o[1]) as f32));
-    h.z.extend(g.pos.iter().map(|p| (p[2] - o[2]) as f32));
-    h.vx.extend(g.vel.iter().map(|v| v[0]));
-    h.vy.extend(g.vel.iter().map(|v| v[1]));
-    h.vz.extend(g.vel.iter().map(|v| v[2]));
+    h.x.par_extend(g.pos.par_iter().with_min_len(cells::PAR_MIN).map(|p| (p[0] - o[0]) as f32));
+    h.y.par_extend(g.pos.par_iter().with_min_len(cells::PAR_MIN).map(|p| (p[1] - o[1]) as f32));
+    h.z.par_extend(g.pos.par_iter().with_min_len(cells::PAR_MIN).map(|p| (p[2] - o[2]) as f32));
+    h.vx.par_extend(g.vel.par_iter().with_min_len(cells::PAR_MIN).map(|v| v[0]));
+    h.vy.par_extend(g.vel.par_iter().with_min_len(cells::PAR_MIN).map(|v| v[1]));
+    h.vz.par_extend(g.vel.par_iter().with_min_len(cells::PAR_MIN).map(|v| v[2]));
     h.tau.clear();
     h.tau.extend_from_slice(&g.tau);
     h.phase.clear();
@@ -1124,7 +1180,8 @@ fn build_hot(grid: &Grid, tait: &Tait, phase_taits: &[Tait], g: &mut Group, tens
     debug_assert_eq!(h.x.len(), n);
     build_hot_rho(tait, phase_taits, g, tensile);
     if vel_max {
-        let m = g.vel.iter().map(|v| v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).fold(0.0f32, f32::max);
+        // f32::max is order-free (NaN ignored), so the parallel reduction is exact.
+        let m = g.vel.par_iter().with_min_len(cells::PAR_MIN).map(|v| v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).reduce(|| 0.0f32, f32::max);
         (m as f64).sqrt()
     } else {
         0.0
@@ -1137,16 +1194,16 @@ fn build_hot_rho(tait: &Tait, phase_taits: &[Tait], g: &mut Group, tensile: bool
     h.rho.clear();
     h.rho.extend_from_slice(&g.rho);
     h.irho.clear();
-    h.irho.extend(g.rho.iter().map(|&r| 1.0 / r));
+    h.irho.par_extend(g.rho.par_iter().with_min_len(cells::PAR_MIN).map(|&r| 1.0 / r));
     h.press.clear();
     if phase_taits.is_empty() {
-        h.press.extend(g.rho.iter().map(|&r| tait.press(r)));
+        h.press.par_extend(g.rho.par_iter().with_min_len(cells::PAR_MIN).map(|&r| tait.press(r)));
     } else {
         // Multiphase (spec §2.2): each fluid particle's phase EOS.
-        h.press.extend(g.rho.iter().zip(&g.phase).map(|(&r, &k)| phase_taits[k as usize].press(r)));
+        h.press.par_extend(g.rho.par_iter().zip(&g.phase).with_min_len(cells::PAR_MIN).map(|(&r, &k)| phase_taits[k as usize].press(r)));
     }
     h.tens.clear();
     if tensile {
-        h.tens.extend(h.press.iter().zip(&g.rho).map(|(&p, &r)| kernel::tensil_r(p, r)));
+        h.tens.par_extend(h.press.par_iter().zip(&g.rho).with_min_len(cells::PAR_MIN).map(|(&p, &r)| kernel::tensil_r(p, r)));
     }
 }

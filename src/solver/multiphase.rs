@@ -196,13 +196,76 @@ struct Work {
     drfr: [f32; BATCH],
     /// Per-slot results, and τ_b in pass 2.
     c: Contrib,
+    /// SPH path, pass 1: the batches of the chunk being walked, for pass 2 to replay
+    /// (`None` when nothing replays them).
+    rec: Option<ChunkPairs>,
+}
+
+/// The batches pass 1 flushed for the particles of one chunk, in order: which group and how
+/// many neighbours each held, and their indices.
+///
+/// Why: the SPH-gradient path walks every particle's neighbours twice per interaction, at
+/// the same positions, once for the gradients and once for the viscous term. Replaying pass
+/// 1's batches in pass 2 spares the cell walk and the distance test of every candidate
+/// (about three per real neighbour), and flushing the same batches keeps pass 2's sums, and
+/// so its results, bit for bit those of a second walk. 4 bytes per real neighbour: about 100
+/// per fluid particle in 2D at coefh 1.
+#[derive(Debug, Default)]
+pub struct ChunkPairs {
+    /// Neighbour indices within their groups, batch after batch.
+    j: Vec<u32>,
+    /// One per non-empty batch: the group (bits 16..) and the neighbour count (bits 0..16).
+    batches: Vec<u32>,
+    /// Per particle of the chunk, its first batch and its first index in `j`; one more entry
+    /// at the end.
+    starts: Vec<[u32; 2]>,
+}
+
+impl ChunkPairs {
+    fn clear(&mut self) {
+        self.j.clear();
+        self.batches.clear();
+        self.starts.clear();
+        self.starts.push([0, 0]);
+    }
+
+    fn push(&mut self, gid: u32, j: &[u32]) {
+        self.batches.push(gid << 16 | j.len() as u32);
+        self.j.extend_from_slice(j);
+    }
+
+    fn end_particle(&mut self) {
+        self.starts.push([self.batches.len() as u32, self.j.len() as u32]);
+    }
+}
+
+/// What the multiphase interaction keeps between calls, so its buffers are allocated once.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    /// SPH path: the velocity-gradient sums of pass 1.
+    pub grad: Vec<Sym>,
+    /// SPH path: pass 1's batches, which pass 2 replays.
+    pub pairs: PairList,
+}
+
+/// The pair lists of one interaction, chunk by chunk ([`CHUNK`] particles each).
+#[derive(Debug, Default)]
+pub struct PairList {
+    chunks: Vec<ChunkPairs>,
+}
+
+impl PairList {
+    /// Bytes held (capacity), for the memory report.
+    pub fn bytes(&self) -> usize {
+        self.chunks.iter().map(|c| 4 * (c.j.capacity() + c.batches.capacity()) + 8 * c.starts.capacity()).sum()
+    }
 }
 
 impl Work {
     /// Boxed: about 45 KB, too much for a rayon worker's stack frame.
     fn new() -> Box<Work> {
         let z = [0.0f32; BATCH];
-        Box::new(Work { b: Batch::new(), mass: z, same: z, shm: z, hk: z, hty: z, hm: z, hn: z, eta: z, dmag: z, fac: z, irr: z, drfr: z, c: Contrib::new() })
+        Box::new(Work { b: Batch::new(), mass: z, same: z, shm: z, hk: z, hty: z, hm: z, hn: z, eta: z, dmag: z, fac: z, irr: z, drfr: z, c: Contrib::new(), rec: None })
     }
 
     /// Gathers the batch's fields and the neighbours' phase data (`BOUND`: a boundary group,
@@ -261,7 +324,7 @@ trait Flush {
 /// per block of candidates, and a flush each time the batch fills and at the end.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn group<I: Isa, const D3: bool, const BOUND: bool, F: Flush>(f: &F, ks2: f32, sp: &Spans, me: &Me, g: &Hot, begin: &[u32], w: &mut Work, acc: &mut Acc) {
+fn group<I: Isa, const D3: bool, const BOUND: bool, F: Flush>(f: &F, ks2: f32, sp: &Spans, me: &Me, g: &Hot, gid: u32, begin: &[u32], w: &mut Work, acc: &mut Acc) {
     if g.is_empty() {
         return;
     }
@@ -271,11 +334,23 @@ fn group<I: Isa, const D3: bool, const BOUND: bool, F: Flush>(f: &F, ks2: f32, s
         while b0 < hi {
             let b1 = (b0 + BLOCK).min(hi);
             if w.b.full() {
-                f.flush::<BOUND>(w, acc, g);
+                recorded_flush::<BOUND, F>(f, gid, w, acc, g);
             }
             let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
             w.b.s.append::<I, D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], ks2);
             b0 = b1;
+        }
+    }
+    recorded_flush::<BOUND, F>(f, gid, w, acc, g);
+}
+
+/// `f.flush`, keeping the batch for pass 2 when pass 1 records ([`ChunkPairs`]).
+#[inline(always)]
+fn recorded_flush<const BOUND: bool, F: Flush>(f: &F, gid: u32, w: &mut Work, acc: &mut Acc, g: &Hot) {
+    if let Some(r) = &mut w.rec {
+        let n = w.b.s.n;
+        if n > 0 {
+            r.push(gid, &w.b.s.j[..n]);
         }
     }
     f.flush::<BOUND>(w, acc, g);
@@ -286,10 +361,47 @@ fn group<I: Isa, const D3: bool, const BOUND: bool, F: Flush>(f: &F, ks2: f32, s
 #[allow(clippy::too_many_arguments)]
 fn neighbours<I: Isa, const D3: bool, F: Flush>(f: &F, ks2: f32, grid: &Grid, me: &Me, fl: &Hot, fbegin: &[u32], bd: &Hot, bbegin: &[u32], gh: &GhostGroups, w: &mut Work, acc: &mut Acc) {
     let sp = grid.spans([me.x, me.y, me.z], ks2.sqrt());
-    group::<I, D3, false, F>(f, ks2, &sp, me, fl, fbegin, w, acc);
-    group::<I, D3, true, F>(f, ks2, &sp, me, bd, bbegin, w, acc);
-    group::<I, D3, false, F>(f, ks2, &sp, me, &gh.fluid.hot, &gh.fluid.begin, w, acc);
-    group::<I, D3, true, F>(f, ks2, &sp, me, &gh.bound.hot, &gh.bound.begin, w, acc);
+    group::<I, D3, false, F>(f, ks2, &sp, me, fl, 0, fbegin, w, acc);
+    group::<I, D3, true, F>(f, ks2, &sp, me, bd, 1, bbegin, w, acc);
+    group::<I, D3, false, F>(f, ks2, &sp, me, &gh.fluid.hot, 2, &gh.fluid.begin, w, acc);
+    group::<I, D3, true, F>(f, ks2, &sp, me, &gh.bound.hot, 3, &gh.bound.begin, w, acc);
+}
+
+/// Pass 1's batches of `me` (particle `q` of the chunk `cp`) again, in the same order and
+/// with the same offsets and r² as the walk computed them ([`ChunkPairs`]).
+#[inline(always)]
+fn replay<const D3: bool, F: Flush>(f: &F, cp: &ChunkPairs, q: usize, me: &Me, groups: [&Hot; 4], w: &mut Work, acc: &mut Acc) {
+    let ([b0, mut pos], [b1, _]) = (cp.starts[q].map(|v| v as usize), cp.starts[q + 1].map(|v| v as usize));
+    for &rec in &cp.batches[b0..b1] {
+        let (gid, n) = ((rec >> 16) as usize, (rec & 0xffff) as usize);
+        let g = groups[gid];
+        let js = &cp.j[pos..pos + n];
+        pos += n;
+        let s = &mut w.b.s;
+        let n = n.min(BATCH);
+        let (gx, gy, gz) = (&g.x[..], if D3 { &g.y[..] } else { &g.x[..] }, &g.z[..]);
+        for k in 0..n {
+            let j = js[k];
+            let ju = j as usize;
+            // The arithmetic of `Slots::append`.
+            let dx = me.x - gx[ju];
+            let dy = if D3 { me.y - gy[ju] } else { 0.0 };
+            let dz = me.z - gz[ju];
+            s.j[k] = j;
+            s.dx[k] = dx;
+            if D3 {
+                s.dy[k] = dy;
+            }
+            s.dz[k] = dz;
+            s.rr2[k] = dx * dx + dy * dy + dz * dz;
+        }
+        s.n = n;
+        if gid & 1 == 1 {
+            f.flush::<true>(w, acc, g);
+        } else {
+            f.flush::<false>(w, acc, g);
+        }
+    }
 }
 
 /// τ·fr for a symmetric τ.
@@ -313,7 +425,8 @@ pub struct Pass1Out<'a> {
 
 /// Pass 1 of both paths: pressure, continuity, DDT, shifting sums and either (FDA) the
 /// viscous term with η per pair or (`SPH`) the velocity-gradient sums. Returns the counts
-/// (with the largest η of the FDA pairs).
+/// (with the largest η of the FDA pairs). With `pairs`, keeps every particle's batches for
+/// [`pass2`].
 #[allow(clippy::too_many_arguments)]
 pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     k: &K,
@@ -325,12 +438,20 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
     bbegin: &[u32],
     gh: &GhostGroups,
     out: Pass1Out<'_>,
+    pairs: Option<&mut PairList>,
 ) -> Counts {
     let n = fl.len();
     assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == n && fl.phase.len() == n);
     assert!(!SPH || out.grad.len() == n);
     let nchunks = n.div_ceil(CHUNK);
     let grad_c: Vec<&mut [Sym]> = if SPH { out.grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
+    let pairs_c: Vec<Option<&mut ChunkPairs>> = match pairs {
+        Some(p) => {
+            p.chunks.resize_with(nchunks, ChunkPairs::default);
+            p.chunks.iter_mut().map(Some).collect()
+        }
+        None => (0..nchunks).map(|_| None).collect(),
+    };
     let shift_on = nc.shift != ShiftMode::None;
     let bound_cancels = matches!(nc.shift, ShiftMode::IgnoreBound | ShiftMode::IgnoreFixed);
     let pow = nc.phases.iter().any(|p| p.hbp.n != 1.0);
@@ -339,9 +460,16 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
         .zip(out.ar.par_chunks_mut(CHUNK))
         .zip(out.shift.par_chunks_mut(CHUNK))
         .zip(grad_c.into_par_iter())
+        .zip(pairs_c.into_par_iter())
         .enumerate()
-        .map_init(Work::new, |w, (ci, (((ace_c, ar_c), sh_c), gr_c))| I::run(#[inline(always)] || {
+        .map_init(Work::new, |w, (ci, ((((ace_c, ar_c), sh_c), gr_c), mut pr_c))| I::run(#[inline(always)] || {
             let mut counts = Counts::default();
+            // The chunk's list, moved into the worker's scratch while it is walked (no copy).
+            w.rec = pr_c.as_deref_mut().map(|cp| {
+                let mut r = std::mem::take(cp);
+                r.clear();
+                r
+            });
             for q in 0..ace_c.len() {
                 let i = ci * CHUNK + q;
                 let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, CONSTEQ);
@@ -361,6 +489,12 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
                 counts.eta_max = counts.eta_max.max(acc.eta_max);
                 counts.real += acc.real as u64;
                 counts.checked += acc.checked as u64;
+                if let Some(r) = &mut w.rec {
+                    r.end_particle();
+                }
+            }
+            if let (Some(cp), Some(r)) = (pr_c, w.rec.take()) {
+                *cp = r;
             }
             counts
         }))
@@ -614,32 +748,33 @@ pub fn particle_eta<I: Isa, const CONSTEQ: bool>(
 }
 
 /// SPH path, pass 2: adds the viscous acceleration (Morris with η_a+η_b, the divergence of
-/// τ_a+τ_b, or with `split` both) to `ace`. Reads `eta`/`tau` of the hot copies (ghosts refreshed).
+/// τ_a+τ_b, or with `split` both) to `ace`, over the batches pass 1 kept in `pairs`. Reads
+/// `eta`/`tau` of the hot copies (ghosts refreshed); the positions must be pass 1's.
 #[allow(clippy::too_many_arguments)]
 pub fn pass2<I: Isa, const D3: bool, const CONSTEQ: bool, K: Kernel>(
     k: &K,
     nc: &NnConsts,
-    grid: &Grid,
     fl: &Hot,
-    fbegin: &[u32],
     bd: &Hot,
-    bbegin: &[u32],
     gh: &GhostGroups,
+    pairs: &PairList,
     ace: &mut [[f32; 3]],
 ) {
-    assert!(ace.len() == fl.len());
+    assert!(ace.len() == fl.len() && pairs.chunks.len() == fl.len().div_ceil(CHUNK));
     let stress = CONSTEQ || nc.split;
-    ace.par_chunks_mut(CHUNK).enumerate().for_each_init(Work::new, |w, (ci, ace_c)| I::run(#[inline(always)] || {
+    let groups = [fl, bd, &gh.fluid.hot, &gh.bound.hot];
+    ace.par_chunks_mut(CHUNK).zip(pairs.chunks.par_iter()).enumerate().for_each_init(Work::new, |w, (ci, (ace_c, cp))| I::run(#[inline(always)] || {
+        assert!(cp.starts.len() == ace_c.len() + 1);
         for q in 0..ace_c.len() {
             let i = ci * CHUNK + q;
             let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, stress);
             let mut acc = Acc::default();
             if stress {
                 let f = Pass2::<D3, CONSTEQ, true, K> { k, nc, me };
-                neighbours::<I, D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
+                replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             } else {
                 let f = Pass2::<D3, CONSTEQ, false, K> { k, nc, me };
-                neighbours::<I, D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
+                replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             }
             let a = &mut ace_c[q];
             a[0] += acc.ace[0];

@@ -6,14 +6,16 @@
 //! Mathematical Approaches to Biomolecular Structure and Dynamics, IMA 82 (1996) 161–185;
 //! as used in SPH by Monaghan (2005) and DualSPHysics (Crespo et al. 2015).
 
+use rayon::prelude::*;
+
 use super::dbc::clamp_rho;
 use super::exclusion::Limits;
-use super::Group;
+use super::{Group, ROWS};
 
 /// Predictor: keeps x^n, v^n, ρ^n in the `_m` arrays and moves the group to n+½. No shifting.
 pub fn predictor_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], lim: &Limits, d3: bool) {
     let dt05 = 0.5 * dt;
-    for i in 0..g.len() {
+    g.rows(ROWS).into_par_iter().for_each(|mut g| for i in 0..g.len() {
         g.pos_m[i] = g.pos[i];
         g.vel_m[i] = g.vel[i];
         g.rho_m[i] = g.rho[i];
@@ -29,7 +31,7 @@ pub fn predictor_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], lim: &Limits, 
         let dx = [v[0] as f64 * dt05, if d3 { v[1] as f64 * dt05 } else { 0.0 }, v[2] as f64 * dt05];
         let p0 = g.pos[i];
         g.commit(i, [p0[0] + dx[0], p0[1] + dx[1], p0[2] + dx[2]], vnew, rnew, dx, lim);
-    }
+    });
 }
 
 pub fn predictor_bound(g: &mut Group, dt: f64, rho0: f32) {
@@ -43,7 +45,7 @@ pub fn predictor_bound(g: &mut Group, dt: f64, rho0: f32) {
 /// Corrector from the kept n state with the forces at n+½ (and the shifting displacement).
 pub fn corrector_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], shift: Option<&[[f32; 4]]>, lim: &Limits, d3: bool) {
     let dt05 = 0.5 * dt;
-    for i in 0..g.len() {
+    g.rows(ROWS).into_par_iter().for_each(|mut g| for i in 0..g.len() {
         let eps = -(g.ar[i] as f64 / g.rho[i] as f64) * dt;
         let rnew = (g.rho_m[i] as f64 * (2.0 - eps) / (2.0 + eps)) as f32;
         let a = g.ace[i];
@@ -62,13 +64,13 @@ pub fn corrector_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], shift: Option<
         if let Some(s) = shift {
             for k in 0..3 {
                 if k != 1 || d3 {
-                    dx[k] += s[i][k] as f64;
+                    dx[k] += s[g.start + i][k] as f64;
                 }
             }
         }
         let p0 = g.pos_m[i];
         g.commit(i, [p0[0] + dx[0], p0[1] + dx[1], p0[2] + dx[2]], vnew, rnew, dx, lim);
-    }
+    });
 }
 
 pub fn corrector_bound(g: &mut Group, dt: f64, rho0: f32) {

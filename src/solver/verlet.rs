@@ -7,16 +7,18 @@
 //!
 //! L. Verlet, "Computer experiments on classical fluids. I.", Phys. Rev. 159 (1967) 98–103.
 
+use rayon::prelude::*;
+
 use super::dbc::clamp_rho;
 use super::exclusion::Limits;
-use super::Group;
+use super::{Group, ROWS};
 
 /// Updates the fluid group in place (n−1 memory in `vel_m`/`rho_m`, which hold the state at n
 /// afterwards, with `pos_m`); sets `motive`.
 pub fn fluid(g: &mut Group, dt: f64, euler: bool, gravity: [f64; 3], shift: Option<&[[f32; 4]]>, lim: &Limits, d3: bool) {
     let dt205 = 0.5 * dt * dt;
     let dtv = if euler { dt } else { 2.0 * dt };
-    for i in 0..g.len() {
+    g.rows(ROWS).into_par_iter().for_each(|mut g| for i in 0..g.len() {
         let a = g.ace[i];
         let acc = [a[0] as f64 + gravity[0], a[1] as f64 + gravity[1], a[2] as f64 + gravity[2]];
         let v = g.vel[i];
@@ -25,7 +27,7 @@ pub fn fluid(g: &mut Group, dt: f64, euler: bool, gravity: [f64; 3], shift: Opti
         let mut dx = [v[0] as f64 * dt + acc[0] * dt205, v[1] as f64 * dt + acc[1] * dt205, v[2] as f64 * dt + acc[2] * dt205];
         if let Some(s) = shift {
             for k in 0..3 {
-                dx[k] += s[i][k] as f64;
+                dx[k] += s[g.start + i][k] as f64;
             }
         }
         if !d3 {
@@ -45,7 +47,7 @@ pub fn fluid(g: &mut Group, dt: f64, euler: bool, gravity: [f64; 3], shift: Opti
         // the allocation figure the Parts record.)
         g.pos_m[i] = p0;
         g.commit(i, [p0[0] + dx[0], p0[1] + dx[1], p0[2] + dx[2]], vnew, rnew, dx, lim);
-    }
+    });
 }
 
 /// Boundary densities: same update, clamped to ≥ ρ0; velocity stays zero (fixed walls).
