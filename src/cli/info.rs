@@ -23,7 +23,12 @@ pub struct Report {
 
 pub fn report(case: &Case) -> Report {
     let mut s = String::new();
-    let (generated, gencase_error) = if case.geometry.is_some() {
+    // A GenCase output (its <particles> and the .bi4 beside it) is run as it is, so it is
+    // described as it is: its <casedef> still gives the definition's dp, not the `-dp:` it was
+    // generated at (GenCase writes that into <constants><dp> only).
+    let bi4 = case.file.with_extension("bi4");
+    let output = case.particles.is_some() && (bi4.exists() || case.geometry.is_none());
+    let (generated, gencase_error) = if case.geometry.is_some() && !output {
         match generate(case) {
             Ok(g) => (Some(g), None),
             Err(e) => (None, Some(e)),
@@ -34,7 +39,14 @@ pub fn report(case: &Case) -> Report {
     let _ = writeln!(s, "Case: {} ({})", case.name, case.file.display());
     if let Some(geo) = &case.geometry {
         let _ = writeln!(s, "Dimension: {}", if geo.data2d { "2D (x-z plane)" } else { "3D" });
-        let _ = writeln!(s, "dp: {}  pointref {:?}  domain {} .. {}", fmt_num(geo.dp), geo.pointref, geo.pointmin, geo.pointmax);
+        match case.constants.as_ref().filter(|_| output) {
+            Some(c) => {
+                let _ = writeln!(s, "dp: {}  (a GenCase output: its particles, as generated; the definition's dp is {})", fmt_num(c.dp), fmt_num(geo.dp));
+            }
+            None => {
+                let _ = writeln!(s, "dp: {}  pointref {:?}  domain {} .. {}", fmt_num(geo.dp), geo.pointref, geo.pointmin, geo.pointmax);
+            }
+        }
     }
     let ctes = generated.as_ref().map(|g| &g.constants).or(case.constants.as_ref());
     match ctes {
@@ -117,8 +129,14 @@ pub fn report(case: &Case) -> Report {
             );
         }
     }
-    if let Some(g) = &generated {
-        if let Some(v) = crate::scene::Scene::new(case, &g.constants, &g.particles, &Default::default()).ok().as_ref().and_then(crate::solver::timestep::predict_viscous) {
+    let from_output = || -> Option<(crate::case::constants::Constants, crate::particles::ParticleSet)> {
+        let pd = crate::io::partdata::PartData::read(&bi4).ok()?;
+        Some((case.constants.clone()?, crate::scene::particles_from_partdata(case, &pd).ok()?))
+    };
+    let owned = if generated.is_none() && output { from_output() } else { None };
+    let state = generated.as_ref().map(|g| (&g.constants, &g.particles)).or(owned.as_ref().map(|(c, p)| (c, p)));
+    if let Some((c, p)) = state {
+        if let Some(v) = crate::scene::Scene::new(case, c, p, &Default::default()).ok().as_ref().and_then(crate::solver::timestep::predict_viscous) {
             let _ = writeln!(s, "{}", viscous_text(&v, case.params.relaxation_dt));
         }
     }
@@ -189,4 +207,27 @@ pub fn run(a: Args) -> anyhow::Result<i32> {
     let r = report(&case);
     print!("{}", r.text);
     Ok(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_gencase_output_is_described_as_generated_not_regenerated() {
+        // CaseDambreakVal2D generated at dp 0.05 (its definition says 0.01): info on the output
+        // must give the 0.05 particles, as the solver will run them.
+        let dir = std::env::temp_dir().join(format!("rsph-info-{}", std::process::id()));
+        let def = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml");
+        let case = Case::load_dp(&def, Some(0.05)).unwrap();
+        let g = generate(&case).unwrap();
+        let out = dir.join("Dam");
+        crate::gencase::output::write_all(&case, &g, &out).unwrap();
+        let n: u64 = g.particles.blocks.iter().map(|b| b.count).sum();
+        let r = report(&Case::load(&out.with_extension("xml")).unwrap());
+        assert!(r.generated.is_none(), "an output is not generated again");
+        assert!(r.text.contains("dp: 0.05  (a GenCase output"), "{}", r.text);
+        assert!(r.text.contains(&format!("Particles: {n}\n")), "{n} particles expected:\n{}", r.text);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
