@@ -3,7 +3,8 @@
 with independent references, each at three or more resolutions, in one table and charts.
 
     python3 tools/report.py [--out DIR] [--cases dambreak,channel,lituya] [--threads T]
-        [--dsph | --no-dsph] [--reuse] [--full] [--scaling] [--dps LIST] [--dry-run]
+        [--dsph | --no-dsph] [--reuse] [--full] [--scaling] [--dps [CASE:]LIST] [--add CASE:CODE:DP:DIR]
+        [--rsph BIN] [--dry-run]
 
 Cases and references (every case is a file of xml-cases/, changed only as said here):
   dambreak  CaseDambreakVal2D (2D dam break, column 1 x 2 m) to 0.65 s at dp 0.04, 0.02, 0.01
@@ -37,7 +38,8 @@ Output: OUT/report.md (printed too), OUT/report.csv (';'), OUT/<case>.png (log10
 against log10 wall time, rsph and DualSPHysics) and, with --scaling, OUT/scaling.csv/.png.
 OUT defaults to out/report. --reuse keeps a run whose folder already holds this report's
 record of the same command (report_run.json) instead of running it again; --dry-run prints the
-commands only. DualSPHysics runs need ../shared/dualsphysics (--no-dsph skips them); the
+commands only. --add CASE:CODE:DP:DIR puts a run made elsewhere (`tools/lituya.sh 2`, say)
+in the table (its time is its Run.out's Total Runtime). DualSPHysics runs need ../shared/dualsphysics (--no-dsph skips them); the
 dam break's references need ../shared/refdata (else its errors are left empty, said in the
 table).
 """
@@ -143,14 +145,20 @@ def gencase(name, c, dp, base, args):
     return folder / stem
 
 
-def solve(code, c, gc, dp, base, args):
-    out = base / f"{code}_dp{dp:g}"
+def solve(name, code, c, gc, dp, base, args):
+    given = args.add.get((name, code, dp))
+    out = given or base / f"{code}_dp{dp:g}"
     common = [f"-tmax:{c['tmax']:g}", f"-tout:{c['tout']:g}", f"-ompthreads:{args.threads}"]
-    if code == "rsph":
-        cmd = [RSPH, "run", gc, out, *common, "--quiet"]
+    if given:
+        # A run made elsewhere (--add): its own Run.out gives the time, the process' peak is unknown.
+        text = (out / "Run.out").read_text(errors="replace")
+        rec = {"rc": 0 if "Finished execution (code=0)" in text else 1, "wall": run_out_value(text, "Total Runtime"), "peak_kb": math.nan}
     else:
-        cmd = [DSPH[c["dsph"]], gc, out, "-dirdataout", "data", "-svres", *common]
-    rec = execute(cmd, out, args, "solver.log")
+        if code == "rsph":
+            cmd = [RSPH, "run", gc, out, *common, "--quiet"]
+        else:
+            cmd = [DSPH[c["dsph"]], gc, out, "-dirdataout", "data", "-svres", *common]
+        rec = execute(cmd, out, args, "solver.log")
     text = (out / "Run.out").read_text(errors="replace") if (out / "Run.out").exists() else ""
     steps, parts, sim = (run_out_value(text, k) for k in ("Steps of simulation", "Particles of simulation (initial)", "Simulation Runtime"))
     return dict(out=out, rc=rec["rc"], wall=rec["wall"], peak_kb=rec["peak_kb"], steps=steps, particles=parts,
@@ -179,11 +187,11 @@ def rms(pairs):
 
 def landslide(out, extra, args):
     post = out / "post"
-    post.mkdir(exist_ok=True)
     cmd = [RSPH, "landslide", "-dirin", out, *extra, "-savecsv", post / "R"]
     if args.dry_run:
         print(" ".join(str(c) for c in cmd))
         return post / "R"
+    post.mkdir(exist_ok=True)
     with open(post / "landslide.txt", "w") as f:
         subprocess.run([str(c) for c in cmd], stdout=f, stderr=subprocess.STDOUT, check=True)
     return post / "R"
@@ -260,6 +268,11 @@ def fmt(x, spec):
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
 
 
+def pct(x, spec):
+    s = fmt(100 * x, "+" + spec)
+    return s + " %" if s else ""
+
+
 def plot(out, series, title, xlabel, ylabel, png):
     """One chart with `rsph plot`, from per-code CSVs of (x, y)."""
     files = []
@@ -289,12 +302,26 @@ def main():
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--scaling", action="store_true")
-    ap.add_argument("--dps", help="resolutions to run instead of the case's list (one case)")
+    ap.add_argument("--rsph", help="the rsph binary to run (default: target/release/rsph, built first)")
+    ap.add_argument("--dps", action="append", default=[], metavar="[CASE:]LIST",
+                    help="resolutions to run instead of the case's list: `lituya:16,8` (or LIST for every case)")
+    ap.add_argument("--add", action="append", default=[], metavar="CASE:CODE:DP:DIR",
+                    help="a finished run folder (of this case, code rsph or dsph, at DP, with the same tmax) to use instead of running it")
     ap.add_argument("--dry-run", action="store_true")
     args = ap.parse_args()
+    adds = {}
+    for a in args.add:
+        k = a.split(":", 3)
+        if len(k) != 4 or k[1] not in ("rsph", "dsph") or not (Path(k[3]) / "Run.out").exists():
+            sys.exit(f"report: --add {a}: expected CASE:rsph|dsph:DP:DIR with DIR/Run.out")
+        adds[(k[0], k[1], float(k[2]))] = Path(k[3]).resolve()
+    args.add = adds
     out = (ROOT / args.out) if not Path(args.out).is_absolute() else Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if not args.dry_run:
+    global RSPH
+    if args.rsph:
+        RSPH = Path(args.rsph).resolve()
+    elif not args.dry_run:
         subprocess.run(["cargo", "build", "--release", "--quiet"], cwd=ROOT, check=True)
     have_dsph = all(p.exists() for p in DSPH.values())
     use_dsph = have_dsph if args.dsph is None else args.dsph
@@ -303,12 +330,14 @@ def main():
     codes = ["rsph"] + (["dsph"] if use_dsph else [])
     rows = []
     md = ["# Speed against error", "",
-          f"rsph {subprocess.run([str(RSPH), '--version'], capture_output=True, text=True).stdout.strip() if not args.dry_run else ''}; "
+          f"{subprocess.run([str(RSPH), '--version'], capture_output=True, text=True).stdout.strip() if not args.dry_run else ''}; "
           f"{args.threads} threads each; {time.strftime('%Y-%m-%d')}; {os.cpu_count()} cores. "
           "Time: the solver's wall time (particles made beforehand by `rsph gencase`, the same files for both codes).", ""]
     for name in [c.strip() for c in args.cases.split(",") if c.strip()]:
         c = case(name)
-        dps = [float(x) for x in args.dps.split(",")] if args.dps else c["dps"] + (c["full"] if args.full else [])
+        given = [d.split(":", 1)[-1] for d in args.dps if ":" not in d or d.split(":", 1)[0] == name]
+        own = [float(x) for x in given[-1].split(",")] if given else c["dps"] + (c["full"] if args.full else [])
+        dps = own + sorted({dp for (n, _, dp) in args.add if n == name} - set(own), reverse=True)
         base = out / name
         md += [f"## {name}", ""]
         if name == "dambreak":
@@ -321,12 +350,14 @@ def main():
             md += ["| code | dp (m) | particles | steps | wall (s) | us/p-step | wave peak (m) | error vs 152 m | order | run-up (m) | error vs 524 m |",
                    "|---|---|---|---|---|---|---|---|---|---|---|"]
         series = []
-        gcs = {dp: gencase(name, c, dp, base, args) for dp in dps}
+        gcs = {dp: gencase(name, c, dp, base, args) for dp in own}
         for code in codes:
             prev = None
             pts = []
             for dp in dps:
-                r = solve(code, c, gcs[dp], dp, base, args)
+                if dp not in own and (name, code, dp) not in args.add:
+                    continue
+                r = solve(name, code, c, gcs.get(dp), dp, base, args)
                 if r["rc"] != 0 and not args.dry_run:
                     md.append(f"| {code} | {dp:g} | | | | | run failed (exit {r['rc']}) | | |")
                     continue
@@ -335,10 +366,10 @@ def main():
                     extra = [fmt(e, ".4f"), "", fmt(e2, ".4f")]
                 elif name == "channel":
                     e, e2 = errors_channel(r["out"], dp, args)
-                    extra = [fmt(e, ".4f"), "", fmt(100 * e2, "+.2f") + " %"]
+                    extra = [fmt(e, ".4f"), "", pct(e2, ".2f")]
                 else:
                     e, e2, peak, runup = errors_lituya(r["out"], args)
-                    extra = [fmt(peak, ".1f"), fmt(100 * e, "+.1f") + " %", "", fmt(runup, ".0f"), fmt(100 * e2, "+.1f") + " %"]
+                    extra = [fmt(peak, ".1f"), pct(e, ".1f"), "", fmt(runup, ".0f"), pct(e2, ".1f")]
                 p = order(prev[1], e, prev[0], dp) if prev else math.nan
                 extra[1 if name != "lituya" else 2] = fmt(p, ".2f")
                 prev = (dp, e)
@@ -372,7 +403,7 @@ def scaling(out, codes, args):
     for dp in [0.03, 0.02, 0.0125, 0.009, 0.0078]:
         gc = gencase("scaling", c, dp, base, args)
         for code in codes:
-            r = solve(code, c, gc, dp, base, args)
+            r = solve("scaling", code, c, gc, dp, base, args)
             bpp = r["peak_kb"] * 1024 / r["particles"] if r["particles"] else math.nan
             md.append("| " + " | ".join([code, f"{dp:g}", fmt(r["particles"], ",.0f"), fmt(r["steps"], ",.0f"), fmt(r["us"], ".3f"), fmt(r["peak_kb"] / 1024, ".1f"), fmt(bpp, ".0f")]) + " |")
             lines.append(";".join(str(x) for x in [code, dp, r["particles"], r["steps"], r["us"], r["peak_kb"] / 1024, bpp]))

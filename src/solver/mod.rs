@@ -127,10 +127,13 @@ impl Group {
             *v = b;
             a
         }
+        fn cut_ref<'a, T>(v: &mut &'a [T], k: usize) -> &'a [T] {
+            let (a, b) = v.split_at(k.min(v.len()));
+            *v = b;
+            a
+        }
         while !pos.is_empty() {
             let k = chunk.min(pos.len());
-            let (a, b) = (ace.split_at(k.min(ace.len())), ar.split_at(k.min(ar.len())));
-            (ace, ar) = (a.1, b.1);
             out.push(Rows {
                 start,
                 pos: cut(&mut pos, k),
@@ -140,8 +143,8 @@ impl Group {
                 vel_m: cut(&mut vel_m, k),
                 rho_m: cut(&mut rho_m, k),
                 motive: cut(&mut motive, k),
-                ace: a.0,
-                ar: b.0,
+                ace: cut_ref(&mut ace, k),
+                ar: cut_ref(&mut ar, k),
             });
             start += k;
         }
@@ -208,12 +211,12 @@ struct Scratch {
 }
 
 /// The multiphase solver's per-scene state: its constants, the instance chosen for the scene,
-/// the per-phase EOS and the gradient buffer of the SPH path.
+/// the per-phase EOS and the SPH path's buffers (gradient sums, pass 1's neighbour batches).
 struct Nn {
     consts: NnConsts,
     interact: NnInteractFn,
     taits: Vec<Tait>,
-    scratch: multiphase::Scratch,
+    buffers: multiphase::Buffers,
 }
 
 /// Wall-clock time spent per phase, s (Run.out / Run.csv timers).
@@ -343,7 +346,7 @@ fn interact<I: Isa, const D3: bool, K: Kernel, V: ViscoTerm + Make, D: DdtTerm +
 }
 
 /// One multiphase interaction of the whole system: the instance chosen for the scene.
-type NnInteractFn = fn(&NnConsts, f64, &PairConsts, &Grid, &mut Group, &mut Group, &mut GhostGroups, &mut multiphase::Scratch) -> Counts;
+type NnInteractFn = fn(&NnConsts, f64, &PairConsts, &Grid, &mut Group, &mut Group, &mut GhostGroups, &mut multiphase::Buffers) -> Counts;
 
 fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel>(
     nc: &NnConsts,
@@ -353,10 +356,10 @@ fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: 
     fl: &mut Group,
     bd: &mut Group,
     gh: &mut GhostGroups,
-    scratch: &mut multiphase::Scratch,
+    buffers: &mut multiphase::Buffers,
 ) -> Counts {
     let k = K::new(h, D3);
-    let multiphase::Scratch { grad, pairs } = scratch;
+    let multiphase::Buffers { grad, pairs } = buffers;
     let n = fl.len();
     if SPH {
         grad.clear();
@@ -638,7 +641,7 @@ impl Solver {
                 published: m.law == HbpLaw::Published,
                 split: m.splits_plastic_stress(),
             };
-            Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), scratch: Default::default() }
+            Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), buffers: Default::default() }
         });
         if nn.is_none() {
             if let Viscosity::LaminarSps { .. } = scene.visco {
@@ -748,7 +751,7 @@ impl Solver {
     fn interaction(&mut self) -> Counts {
         let t0 = Instant::now();
         let c = match &mut self.nn {
-            Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.scratch),
+            Some(nn) => (nn.interact)(&nn.consts, self.tc.h, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts, &mut nn.buffers),
             None => (self.interact)(&self.tc, &self.pc, &self.search, &mut self.fluid, &mut self.bound, &self.ghosts),
         };
         let f = &mut self.fluid;
@@ -1033,7 +1036,7 @@ impl Solver {
                 + g.phase.capacity() * 2
                 + g.hot.eta.capacity() * 4
         };
-        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.scratch.grad.capacity() * 24 + n.scratch.pairs.bytes())
+        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.buffers.grad.capacity() * 24 + n.buffers.pairs.bytes())
     }
 
     /// Excluded particles since the last call.

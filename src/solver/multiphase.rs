@@ -241,7 +241,7 @@ impl ChunkPairs {
 
 /// What the multiphase interaction keeps between calls, so its buffers are allocated once.
 #[derive(Debug, Default)]
-pub struct Scratch {
+pub struct Buffers {
     /// SPH path: the velocity-gradient sums of pass 1.
     pub grad: Vec<Sym>,
     /// SPH path: pass 1's batches, which pass 2 replays.
