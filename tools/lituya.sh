@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The simplified Lituya Bay section (xml-cases/Lituya2D) end to end: builds rsph, runs the 40 s
 # at the resolution given (dp in metres, default 8: 43 s on 2 idle cores; 4: about
-# 10; 2, the study's: about 100, by its step count, about 155,000, against 13,905 at dp 8 and
-# 38,890 at dp 4), measures the wave at x = 885 m, the run-up on the opposite
+# 6 minutes; 2, the study's: 81 minutes, 125,876 steps against 14,078 at dp 8, measured in
+# session 12), measures the wave at x = 885 m, the run-up on the opposite
 # slope and the slide, plots them, and prints them against Fritz's (2001) experiment.
 #   tools/lituya.sh [DP] [OUTDIR]        (OUTDIR default out/lituya_dpDP)
 set -euo pipefail
