@@ -132,7 +132,7 @@ def execute(cmd, folder, args, log):
     return rec
 
 
-def gencase(name, c, dp, base, args):
+def gencase(c, dp, base, args):
     """The case's particles at `dp` (rsph gencase), shared by both solvers. Returns GC/NAME."""
     folder = base / f"gc_dp{dp:g}"
     xml = c["xml"]
@@ -350,7 +350,7 @@ def main():
             md += ["| code | dp (m) | particles | steps | wall (s) | us/p-step | wave peak (m) | error vs 152 m | order | run-up (m) | error vs 524 m |",
                    "|---|---|---|---|---|---|---|---|---|---|---|"]
         series = []
-        gcs = {dp: gencase(name, c, dp, base, args) for dp in own}
+        gcs = {dp: gencase(c, dp, base, args) for dp in own}
         for code in codes:
             prev = None
             pts = []
@@ -401,7 +401,7 @@ def scaling(out, codes, args):
     series = {code: [] for code in codes}
     mem = {code: [] for code in codes}
     for dp in [0.03, 0.02, 0.0125, 0.009, 0.0078]:
-        gc = gencase("scaling", c, dp, base, args)
+        gc = gencase(c, dp, base, args)
         for code in codes:
             r = solve("scaling", code, c, gc, dp, base, args)
             bpp = r["peak_kb"] * 1024 / r["particles"] if r["particles"] else math.nan
