@@ -52,7 +52,63 @@ pub struct ParticleSet {
     pub idp: Vec<u32>,
     /// Index into `blocks` for each particle.
     pub block: Vec<u16>,
-    pub blocks: Vec<MkBlock>,
+    pub blocks: Blocks,
+}
+
+/// A case's mk blocks in id order: all that output and run control need of the case once the
+/// solver holds the particles (the run drops the particles' arrays, `runner.rs`).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Blocks(pub Vec<MkBlock>);
+
+impl std::ops::Deref for Blocks {
+    type Target = Vec<MkBlock>;
+    fn deref(&self) -> &Vec<MkBlock> {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for Blocks {
+    fn deref_mut(&mut self) -> &mut Vec<MkBlock> {
+        &mut self.0
+    }
+}
+
+impl<'a> IntoIterator for &'a Blocks {
+    type Item = &'a MkBlock;
+    type IntoIter = std::slice::Iter<'a, MkBlock>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl From<Vec<MkBlock>> for Blocks {
+    fn from(v: Vec<MkBlock>) -> Blocks {
+        Blocks(v)
+    }
+}
+
+impl Blocks {
+    /// The Idp ranges of the fluid blocks whose mkfluid `keep` accepts.
+    pub fn fluid_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
+        IdRanges(self.iter().filter(|b| b.kind == BlockKind::Fluid && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+    }
+    pub fn count(&self, kind: BlockKind) -> u64 {
+        self.iter().filter(|b| b.kind == kind).map(|b| b.count).sum()
+    }
+    /// Number of particles of the case (the blocks'), which a Part's set may fall short of
+    /// after exclusions.
+    pub fn case_np(&self) -> u64 {
+        self.iter().map(|b| b.count).sum()
+    }
+    /// Index of the block holding GenCase id `id`.
+    pub fn block_of(&self, id: u32) -> Option<usize> {
+        let id = u64::from(id);
+        self.iter().position(|b| id >= b.begin && id < b.begin + b.count)
+    }
+    /// Number of boundary particles (everything that is not fluid).
+    pub fn nbound(&self) -> u64 {
+        self.iter().filter(|b| b.kind.is_bound()).map(|b| b.count).sum()
+    }
 }
 
 /// `[first, end)` Idp ranges of some blocks, to pick their particles out of a group by id.
@@ -69,9 +125,8 @@ impl IdRanges {
 }
 
 impl ParticleSet {
-    /// The Idp ranges of the fluid blocks whose mkfluid `keep` accepts.
     pub fn fluid_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
-        IdRanges(self.blocks.iter().filter(|b| b.kind == BlockKind::Fluid && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+        self.blocks.fluid_ids(keep)
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -80,21 +135,16 @@ impl ParticleSet {
         self.pos.is_empty()
     }
     pub fn count(&self, kind: BlockKind) -> u64 {
-        self.blocks.iter().filter(|b| b.kind == kind).map(|b| b.count).sum()
+        self.blocks.count(kind)
     }
-    /// Number of particles of the case (the blocks'), which a Part's set may fall short of
-    /// after exclusions.
     pub fn case_np(&self) -> u64 {
-        self.blocks.iter().map(|b| b.count).sum()
+        self.blocks.case_np()
     }
-    /// Index of the block holding GenCase id `id`.
     pub fn block_of(&self, id: u32) -> Option<usize> {
-        let id = u64::from(id);
-        self.blocks.iter().position(|b| id >= b.begin && id < b.begin + b.count)
+        self.blocks.block_of(id)
     }
-    /// Number of boundary particles (everything that is not fluid).
     pub fn nbound(&self) -> u64 {
-        self.blocks.iter().filter(|b| b.kind.is_bound()).map(|b| b.count).sum()
+        self.blocks.nbound()
     }
     pub fn kind_of(&self, i: usize) -> BlockKind {
         self.blocks[self.block[i] as usize].kind

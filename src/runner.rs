@@ -126,12 +126,16 @@ impl PartAcc {
 
 /// Runs a scene to the end: from `particles` (the case's), or from `opt.restart`'s Part. The pool of `opt.threads` threads (0 = all cores) is local to
 /// the run.
-pub fn run(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Result<RunSummary> {
+/// The particles (and a restart's) are dropped once the solver holds them: only their mk blocks
+/// stay for the output.
+pub fn run(scene: Scene, particles: ParticleSet, opt: RunOptions) -> Result<RunSummary> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(opt.threads).build().context("starting the thread pool")?;
     pool.install(|| run_in_pool(scene, particles, opt))
 }
 
-fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Result<RunSummary> {
+fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) -> Result<RunSummary> {
+    let opt_restart = opt.restart.take();
+    let opt = &opt;
     let t_start = Instant::now();
     let threads = rayon::current_num_threads();
     let now = format::now_unix();
@@ -161,10 +165,10 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     }
     log.line(format!("OutputDir=\"{}\"", opt.outdir.display()));
     log.line(format!("OutputDataDir=\"{}\"", opt.outdir.join(&opt.dirdataout).display()));
-    let first_part = opt.restart.as_ref().map_or(0, |r| r.begin.first);
-    let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, particles, first_part)?;
-    let mut solver = match &opt.restart {
-        None => Solver::new(scene, particles)?,
+    let first_part = opt_restart.as_ref().map_or(0, |r| r.begin.first);
+    let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, &particles.blocks, first_part)?;
+    let mut solver = match &opt_restart {
+        None => Solver::new(scene, &particles)?,
         Some(r) => {
             log.line(format!("PartBegin={}", r.begin.part));
             log.line(format!("PartBeginDir=\"{}\"", r.begin.dir.display()));
@@ -173,6 +177,11 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?
         }
     };
+    let restarted = opt_restart.is_some();
+    drop(opt_restart);
+    let np_case = particles.len() as u64;
+    let blocks = std::mem::take(&mut particles.blocks);
+    drop(particles);
     let t_begin = solver.time;
     solver.set_divergence_checks(opt.divergence_checks);
     if let Some((step, idp)) = opt.inject_nan {
@@ -189,7 +198,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     log.line(format!("Loaded particles: {}", kint(solver.np() as u64)));
     log.line(format!("**{}-Simulation parameters:", if sc.dim == crate::scene::Dim::D2 { "2D" } else { "3D" }));
     log.block(&sc.to_string());
-    let nfluid0 = particles.count(BlockKind::Fluid);
+    let nfluid0 = blocks.count(BlockKind::Fluid);
     // JSph::LoadCaseConfig: NpfMinimum = unsigned(MinFluidStop·CaseNfluid), in float.
     let npf_min = (sc.min_fluid_stop as f32 * nfluid0 as f32) as u64;
     log.line(format!("NpfMinimum={}", kint(npf_min)));
@@ -206,7 +215,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         log.line("DivergenceChecks=\"NaN/Inf only (-divergencestop:0)\"");
     }
     let mut health = Health::new(nfluid0, opt.divergence_checks);
-    if !sc.init_velocity.is_empty() && opt.restart.is_none() {
+    if !sc.init_velocity.is_empty() && !restarted {
         log.line("Initialize configuration:".to_string());
         for iv in &sc.init_velocity {
             log.line(format!("  {}", iv.text));
@@ -239,11 +248,11 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     log.line(" ".to_string());
     log.line(format!(
         "Particle summary: fixed {} fluid {} (total {})",
-        kint(particles.count(BlockKind::Fixed)),
-        kint(particles.count(BlockKind::Fluid)),
-        kint(particles.len() as u64)
+        kint(blocks.count(BlockKind::Fixed)),
+        kint(blocks.count(BlockKind::Fluid)),
+        kint(np_case)
     ));
-    for b in &particles.blocks {
+    for b in &blocks {
         log.line(format!("  {:<8} mk {:>3} (mk{} {}) ids {}-{}", b.kind.xml_name(), b.mk, if b.kind == BlockKind::Fluid { "fluid" } else { "bound" }, b.mktype, b.begin, b.begin + b.count.max(1) - 1));
     }
     log.line(" ".to_string());
@@ -265,7 +274,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
         let np = solver.np();
         let count = |m: u8| acc.out.iter().filter(|o| o.motive == m).count() as u32;
         let stats = PartStats {
-            np_total: particles.case_np(),
+            np_total: blocks.case_np(),
             dtmean: if acc.steps > 0 { acc.dt_sum / acc.steps as f64 } else { 0.0 },
             dtmin: if acc.steps > 0 { acc.dt_min } else { 0.0 },
             dtmax: acc.dt_max,
@@ -285,7 +294,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             symplectic_dt_pre: (sc.step == crate::scene::StepAlgorithm::Symplectic).then_some(solver.dt_pre),
         };
         let snap = solver.snapshot();
-        out.save_part(&solver.scene, particles, cpart, solver.time, solver.nstep, &snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))?;
+        out.save_part(&solver.scene, &blocks, cpart, solver.time, solver.nstep, snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))?;
         let row = PartRow {
             part: cpart,
             time: solver.time,
@@ -398,7 +407,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             stopped_by = Some("interrupted (signal)".into());
         }
         if let Some(d) = diverged.as_mut() {
-            divergence::diagnose(d, &solver, &health, particles);
+            divergence::diagnose(d, &solver, &health, &blocks);
         }
         if solver.time >= tnext || stopped_by.is_some() || diverged.is_some() || solver.time >= time_max {
             // A step that failed right after a PART: that PART is the last good state already.
@@ -448,7 +457,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
                                 n => n + 10,
                             };
                         }
-                        if parts_out_tot_wrn <= 100 && out_total as f32 >= particles.case_np() as f32 * (parts_out_tot_wrn as f32 / 100.0) {
+                        if parts_out_tot_wrn <= 100 && out_total as f32 >= blocks.case_np() as f32 * (parts_out_tot_wrn as f32 / 100.0) {
                             warn(&mut log, &mut warnings, format!("More than {parts_out_tot_wrn}% of particles were excluded (t:{}, nstep:{})", g(solver.time, 6), solver.nstep));
                             parts_out_tot_wrn += 10;
                         }
@@ -522,7 +531,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     if let Some(s) = &stopped_by {
         log.line(format!("Stopped early: {s}"));
     }
-    log.line(format!("Particles of simulation (initial): {}", kint(particles.len() as u64)));
+    log.line(format!("Particles of simulation (initial): {}", kint(np_case)));
     log.line(format!("{:.<33}: {}", "Excluded particles", kint(out_total)));
     for (k, why) in [(1, "  due to position (domain)"), (2, "  due to density (RhopOut)"), (3, "  due to movement (0.9 dp)")] {
         log.line(format!("{why:.<33}: {}", kint(out_by[k])));
@@ -541,6 +550,9 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
     log.line(format!("Time steps raised to DtMin.......: {}", tot.dt_modif));
     log.line(format!("Maximum number of cells..........: {}", kint(solver.grid.ncells() as u64)));
     log.line(format!("CPU Memory.......................: {} ({:.2} MiB)", kint(solver.memory_bytes() as u64), solver.memory_bytes() as f64 / 1048576.0));
+    for l in crate::output::memory::report(&solver.memory(), np_case, crate::output::memory::peak_rss()) {
+        log.line(l);
+    }
     let t = solver.timers;
     log.line(" ".to_string());
     log.line("[CPU Timers]".to_string());
@@ -573,7 +585,7 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             run_name: sc.case_name.clone(),
             version: format!("{}-{}", id.run_code, APP_NAME),
             date: id.date.clone(),
-            np: particles.len() as u64,
+            np: np_case,
             t_simul: sim_wall,
             t_total: total_wall,
             mem_cpu: solver.memory_bytes() as u64,
@@ -582,12 +594,12 @@ fn run_in_pool(scene: Scene, particles: &ParticleSet, opt: &RunOptions) -> Resul
             physical_time: solver.time,
             part_files: (cpart - first_part) as u64 + 1,
             parts_out: out_total,
-            max_particles: particles.len() as u64,
+            max_particles: np_case,
             max_cells: solver.grid.ncells() as u64,
             run_mode: format!("CellsFull - {mode}"),
             configuration: sc.config_string(),
-            nbound: particles.nbound(),
-            nfixed: particles.count(BlockKind::Fixed),
+            nbound: blocks.nbound(),
+            nfixed: blocks.count(BlockKind::Fixed),
             dp: sc.dp,
             h: sc.h,
             out_rho: out_by[2],

@@ -15,7 +15,7 @@ use crate::case::{Case, Constants, Stage};
 use crate::output::format::g;
 use crate::solver::timetable::{FixedDt, TimeTable};
 use crate::io::partdata::PartData;
-use crate::particles::{BlockKind, MkBlock, ParticleSet};
+use crate::particles::{BlockKind, Blocks, ParticleSet};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dim {
@@ -768,15 +768,23 @@ pub fn particles_from_partdata(case: &Case, pd: &PartData) -> Result<ParticleSet
 
 /// The particles of a Part or case `.bi4` with the mk blocks their ids belong to, in id order
 /// like gencase's output (a Part of a run holds the particles not excluded before it).
-pub fn particles_with_blocks(blocks: Vec<MkBlock>, pd: &PartData) -> Result<ParticleSet> {
+pub fn particles_with_blocks(blocks: impl Into<Blocks>, pd: &PartData) -> Result<ParticleSet> {
     let n = pd.npok();
     if pd.pos.len() != n || pd.vel.len() != n || pd.rhop.len() != n {
         bail!("Idp, Pos, Vel and Rhop have different lengths");
     }
-    let mut ps = ParticleSet { blocks, ..Default::default() };
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by_key(|&i| pd.idp[i]);
-    for &i in &order {
+    let mut ps = ParticleSet {
+        pos: Vec::with_capacity(n),
+        vel: Vec::with_capacity(n),
+        rhop: Vec::with_capacity(n),
+        idp: Vec::with_capacity(n),
+        block: Vec::with_capacity(n),
+        blocks: blocks.into(),
+    };
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_by_key(|&i| pd.idp[i as usize]);
+    for i in order {
+        let i = i as usize;
         let id = pd.idp[i];
         let b = ps.block_of(id).ok_or_else(|| anyhow!("particle id {id} is in no mk block"))?;
         ps.pos.push(pd.pos[i]);

@@ -90,7 +90,7 @@ fn dambreak2d_front_and_column_match_dualsphysics() {
     let mut opt = RunOptions::new(out.clone());
     opt.save.svres = true;
     let t0 = Instant::now();
-    let s = run(scene, &input.particles, &opt).expect("run");
+    let s = run(scene, input.particles.clone(), opt.clone()).expect("run");
     let wall = t0.elapsed().as_secs_f64();
     println!("run: {} steps to t={:.6} s, {} excluded, wall {:.1} s, {:.3} us per particle-step", s.steps, s.time, s.out_total, wall, s.us_per_particle_step());
     let fluid_first = input.particles.nbound() as u32;

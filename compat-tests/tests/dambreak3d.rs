@@ -56,7 +56,7 @@ fn check(tmax: f64) {
     let out = std::env::temp_dir().join(format!("rsph-dambreak3d-{}-{tmax}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let t0 = std::time::Instant::now();
-    let s = run(scene, &input.particles, &RunOptions::new(out.clone())).expect("run");
+    let s = run(scene, input.particles.clone(), RunOptions::new(out.clone())).expect("run");
     println!("rsph: {} steps to t={:.5} s in {:.1} s ({:.3} us per particle-step)", s.steps, s.time, t0.elapsed().as_secs_f64(), s.us_per_particle_step());
 
     // Steps per PART against DualSPHysics' RunPARTs.csv.

@@ -150,7 +150,7 @@ fn nan_in_a_particle_stops_the_run_with_the_state_before() {
     let scene = Scene::new(&input.case, &input.constants, &input.particles, &Overrides { tmax: Some(0.1), ..Default::default() }).expect("scene");
     let mut opt = RunOptions::new(out.clone());
     opt.inject_nan = Some((30, 15_000));
-    let e = run(scene, &input.particles, &opt).expect_err("a NaN went unnoticed");
+    let e = run(scene, input.particles.clone(), opt.clone()).expect_err("a NaN went unnoticed");
     println!("{e:#}");
     let d = e.downcast_ref::<Divergence>().expect("a divergence");
     assert_eq!(d.trigger, Trigger::NotFinite);

@@ -384,7 +384,7 @@ fn part_header_periodic_fields_match_dualsphysics() {
     let input = load_input(&dir.join("CasePoiseuilleNN_Def.xml")).expect("case");
     let scene = Scene::new(&input.case, &input.constants, &input.particles, &Overrides::default()).expect("scene");
     let id = rsph::output::parts::RunId { app_name: "rsph".into(), run_code: String::new(), date: String::new(), nortimes: true };
-    let h = rsph::output::parts::header(&scene, &input.particles, &id, true);
+    let h = rsph::output::parts::header(&scene, &input.particles.blocks, &id, true);
     let r = &real.header;
     println!("PeriMode {} / {}, PeriXinc {:?} / {:?}", h.peri_mode, r.peri_mode, h.peri_xinc, r.peri_xinc);
     assert_eq!((h.peri_mode, h.peri_xinc, h.peri_yinc, h.peri_zinc), (r.peri_mode, r.peri_xinc, r.peri_yinc, r.peri_zinc));

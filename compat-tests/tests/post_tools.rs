@@ -683,7 +683,7 @@ fn compare_self_is_zero_and_perturbation_fails() {
     p.rhop[17] += 0.5;
     p.pos[3][0] += 1e-4;
     let id = p.idp[17];
-    rsph::io::partdata::write_part(&f, &p, false).unwrap();
+    rsph::io::partdata::write_part(&f, p, false).unwrap();
     let g = b.join("GaugesSWL_Swl_x02.csv");
     let text = std::fs::read_to_string(&g).unwrap();
     let mut lines: Vec<String> = text.lines().map(String::from).collect();

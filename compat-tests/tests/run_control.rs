@@ -27,7 +27,7 @@ fn run_case(dir: &Path, prepare: impl FnOnce(&RunOptions)) -> RunSummary {
     let scene = Scene::new(&input.case, &input.constants, &input.particles, &Overrides::default()).expect("scene");
     let opt = RunOptions::new(dir.to_path_buf());
     prepare(&opt);
-    run(scene, &input.particles, &opt).expect("run")
+    run(scene, input.particles.clone(), opt.clone()).expect("run")
 }
 
 /// Every Part file of the run reads back, with increasing times; returns their times.

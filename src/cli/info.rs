@@ -68,7 +68,7 @@ pub fn report(case: &Case) -> Report {
             let _ = writeln!(s, "\nConstants: not resolved (particles could not be generated)");
         }
     }
-    let blocks = generated.as_ref().map(|g| g.particles.blocks.clone()).or_else(|| case.particles.as_ref().map(|p| p.blocks.clone()));
+    let blocks = generated.as_ref().map(|g| g.particles.blocks.0.clone()).or_else(|| case.particles.as_ref().map(|p| p.blocks.clone()));
     if let Some(blocks) = blocks {
         let total: u64 = blocks.iter().map(|b| b.count).sum();
         let _ = writeln!(s, "\nParticles: {total}");

@@ -249,6 +249,10 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
         b.count = ps.pos.len() as u64 - b.begin;
     }
     let n = ps.pos.len();
+    // Grown by pushes: up to twice the particles' size, which the run would carry to its end.
+    ps.idp.shrink_to_fit();
+    ps.pos.shrink_to_fit();
+    ps.block.shrink_to_fit();
     ps.vel = vec![[0.0; 3]; n];
     let ext = hrange.map(|(lo, hi)| FluidExtent { zmin: 0.0, zmax: (hi - lo) as f64 * geo.dp });
     let ctes = Constants::resolve(&case.ctes, geo.dp, geo.data2d, geo.pointmin.y, ext);

@@ -271,7 +271,7 @@ pub fn write_all(case: &Case, g: &Generated, out_base: &Path) -> anyhow::Result<
     atomic_write(&xml, case_xml(case, g).as_bytes())?;
     written.push(xml);
     let bi4 = with(".bi4");
-    write_part(&bi4, &case_part(case, g), true)?;
+    write_part(&bi4, case_part(case, g), true)?;
     written.push(bi4);
     for (suffix, keep) in [("_All.vtk", 0u8), ("_Bound.vtk", 1), ("_Fluid.vtk", 2)] {
         let p = with(suffix);

@@ -477,12 +477,32 @@ pub fn to_bytes(code: &str, items: &[Item]) -> Result<Vec<u8>> {
 }
 
 /// Writes header + items atomically (`<path>.tmp`, then rename; see [`super::write_atomic`]).
+/// The file is encoded as it is written, piece by piece (the metadata, then each array), so a
+/// Part never sits in memory a second time as bytes.
 pub fn write_file(path: impl AsRef<Path>, code: &str, items: &[Item]) -> Result<()> {
     let path = path.as_ref();
     let file = path.display().to_string();
-    let bytes = encode(code, items, &file)?;
-    super::write_atomic(path, |w| w.write_all(&bytes))
-        .map_err(|err| Bi4Error::Io { file, err })
+    let mut msg = None;
+    let written = super::write_atomic(path, |w| {
+        let mut sink = |b: &mut Vec<u8>| -> std::io::Result<()> {
+            w.write_all(b)?;
+            b.clear();
+            Ok(())
+        };
+        match encode_with(code, items, &mut sink) {
+            Ok(()) => Ok(()),
+            Err(EncFail::Io(e)) => Err(e),
+            Err(EncFail::Msg(m)) => {
+                msg = Some(m);
+                Err(std::io::Error::other("encoding failed"))
+            }
+        }
+    });
+    match (written, msg) {
+        (_, Some(msg)) => Err(Bi4Error::Encode { file, msg }),
+        (Err(err), None) => Err(Bi4Error::Io { file, err }),
+        (Ok(()), None) => Ok(()),
+    }
 }
 
 // ------------------------------------------------------------------------------------------------------------
@@ -893,25 +913,48 @@ fn latin1_or_utf8(b: &[u8]) -> String {
 // Writer
 
 fn encode(code: &str, items: &[Item], file: &str) -> Result<Vec<u8>> {
-    let enc_err = |msg: String| Bi4Error::Encode {
-        file: file.into(),
-        msg,
+    let mut all = Vec::with_capacity(HEADER_SIZE + items.iter().map(estimate).sum::<usize>());
+    let mut sink = |b: &mut Vec<u8>| -> std::io::Result<()> {
+        all.append(b);
+        Ok(())
     };
+    match encode_with(code, items, &mut sink) {
+        Ok(()) => Ok(all),
+        Err(EncFail::Msg(msg)) => Err(Bi4Error::Encode { file: file.into(), msg }),
+        Err(EncFail::Io(err)) => Err(Bi4Error::Io { file: file.into(), err }),
+    }
+}
+
+/// Why an encoding stopped: the items do not fit the format, or the sink failed.
+enum EncFail {
+    Msg(String),
+    Io(std::io::Error),
+}
+
+impl From<String> for EncFail {
+    fn from(m: String) -> EncFail {
+        EncFail::Msg(m)
+    }
+}
+
+/// A sink takes the bytes encoded so far and empties the buffer.
+type Sink<'a> = dyn FnMut(&mut Vec<u8>) -> std::io::Result<()> + 'a;
+
+/// Encodes header + items into `sink`: called after the header and after every array.
+fn encode_with(code: &str, items: &[Item], sink: &mut Sink) -> std::result::Result<(), EncFail> {
     let title = format!("#FileJBD {code}");
     if title.len() > TITLE_LEN || !code.bytes().all(is_code_char) {
-        return Err(enc_err(format!(
-            "file code {code:?} does not fit the 58-byte header title"
-        )));
+        return Err(EncFail::Msg(format!("file code {code:?} does not fit the 58-byte header title")));
     }
-    let mut out = Vec::with_capacity(HEADER_SIZE + items.iter().map(estimate).sum::<usize>());
+    let mut out = Vec::with_capacity(HEADER_SIZE);
     out.extend_from_slice(title.as_bytes());
     out.resize(TITLE_LEN, b' ');
     // '\n', 0, byte order 0 (little-endian, no si64), si64 0, two unused bytes.
     out.extend_from_slice(&[b'\n', 0, 0, 0, 0, 0]);
     for it in items {
-        put_item(&mut out, it).map_err(enc_err)?;
+        put_item(&mut out, it, sink)?;
     }
-    Ok(out)
+    sink(&mut out).map_err(EncFail::Io)
 }
 
 /// Rough byte size of an item, to size the output buffer once.
@@ -941,7 +984,7 @@ fn put_bool(out: &mut Vec<u8>, b: bool) {
 }
 
 /// Item layout of spec §5.3: ItemDef (with its own size first), Values, arrays, children.
-fn put_item(out: &mut Vec<u8>, it: &Item) -> EncResult {
+fn put_item(out: &mut Vec<u8>, it: &Item, sink: &mut Sink) -> std::result::Result<(), EncFail> {
     let mut vals = Vec::new();
     if !it.values.is_empty() {
         put_str(&mut vals, VALUES_MARK)?;
@@ -968,9 +1011,10 @@ fn put_item(out: &mut Vec<u8>, it: &Item) -> EncResult {
     out.extend_from_slice(&vals);
     for a in &it.arrays {
         put_array(out, a)?;
+        sink(out).map_err(EncFail::Io)?;
     }
     for c in &it.items {
-        put_item(out, c)?;
+        put_item(out, c, sink)?;
     }
     Ok(())
 }

@@ -15,6 +15,10 @@ use std::path::{Path, PathBuf};
 /// Writes a file so that no reader ever sees it half written: the content goes to a sibling `<name>.tmp`,
 /// which is renamed over `path` only after everything was written. A failed write removes the temporary file
 /// and leaves any previous `path` untouched (a post-processing tool may be reading the previous Part file).
+///
+/// Durable as well: the temporary file is flushed to the disk (fsync) before the rename and the folder after
+/// it, so after a kill -9 or a power cut `path` is the old file or the new one, whole, never an empty or
+/// partial file that a rename reached the disk before its data did (the order ext4 and XFS do not promise).
 pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -23,13 +27,27 @@ pub fn write_atomic(
     let result = (|| {
         let mut w = BufWriter::new(File::create(&tmp)?);
         fill(&mut w)?;
-        w.into_inner().map_err(|e| e.into_error())?;
-        std::fs::rename(&tmp, path)
+        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
+        std::fs::rename(&tmp, path)?;
+        sync_dir(path)
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
     result
+}
+
+/// Flushes the folder holding `path` (its entry for a renamed file) to the disk. Unix only: elsewhere a
+/// folder cannot be opened as a file, and NTFS journals the rename with its data.
+fn sync_dir(path: &Path) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        File::open(dir)?.sync_all()?;
+    }
+    #[cfg(not(unix))]
+    let _ = path;
+    Ok(())
 }
 
 /// `dir/Name.ext` -> `dir/Name.ext.tmp` (same directory, so the rename cannot cross file systems).

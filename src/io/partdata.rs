@@ -175,7 +175,7 @@ impl PartData {
     /// The root item as GenCase / the solver write it: header values, then `PART_NNNN` with Cpart, TimeStep,
     /// Npok, Nout, Step, RunTime, DomainMin, DomainMax, the extra values, and arrays Idp, Pos|Posd, Vel,
     /// Rhop, extra arrays. `pos_double` selects `Posd` (GenCase, SavePosDouble=1) over `Pos` (solver default).
-    pub fn to_item(&self, pos_double: bool) -> Result<Item> {
+    pub fn into_item(self, pos_double: bool) -> Result<Item> {
         let n = self.idp.len();
         for (name, len) in [
             ("Pos", self.pos.len()),
@@ -207,8 +207,9 @@ impl PartData {
             ("DomainMax".into(), Value::Double3(self.domain_max)),
         ];
         part.values.extend(self.extra_values.iter().cloned());
+        // The arrays move into the item: a Part is not copied on its way to the file.
         let pos = if pos_double {
-            Array::new("Posd", ArrayData::Double3(self.pos.clone()))
+            Array::new("Posd", ArrayData::Double3(self.pos))
         } else {
             Array::new(
                 "Pos",
@@ -216,21 +217,21 @@ impl PartData {
             )
         };
         part.arrays = vec![
-            Array::new("Idp", ArrayData::Uint(self.idp.clone())),
+            Array::new("Idp", ArrayData::Uint(self.idp)),
             pos,
-            Array::new("Vel", ArrayData::Float3(self.vel.clone())),
-            Array::new("Rhop", ArrayData::Float(self.rhop.clone())),
+            Array::new("Vel", ArrayData::Float3(self.vel)),
+            Array::new("Rhop", ArrayData::Float(self.rhop)),
         ];
-        part.arrays.extend(self.extra.iter().cloned());
+        part.arrays.extend(self.extra);
         root.items.push(part);
         Ok(root)
     }
 }
 
 /// Writes a `JPartDataBi4` file (Case.bi4 layout with `pos_double`, Part_NNNN.bi4 layout without), atomically.
-pub fn write_part(path: impl AsRef<Path>, part: &PartData, pos_double: bool) -> Result<()> {
+pub fn write_part(path: impl AsRef<Path>, part: PartData, pos_double: bool) -> Result<()> {
     let path = path.as_ref();
-    let item = part.to_item(pos_double).map_err(|e| match e {
+    let item = part.into_item(pos_double).map_err(|e| match e {
         Bi4Error::Encode { msg, .. } => Bi4Error::Encode {
             file: path.display().to_string(),
             msg,
@@ -868,7 +869,7 @@ mod tests {
         for (src, pos_double) in files.iter().filter(|(f, _)| f.is_file()) {
             let p = PartData::read(src).unwrap();
             let out = dir.join("out.bi4");
-            write_part(&out, &p, *pos_double).unwrap();
+            write_part(&out, p.clone(), *pos_double).unwrap();
             assert!(
                 std::fs::read(&out).unwrap() == std::fs::read(src).unwrap(),
                 "{}: rewrite differs",
@@ -1062,19 +1063,19 @@ mod tests {
         };
         let dir = scratch_dir("partsyn");
         let f = dir.join("Part_0007.bi4");
-        write_part(&f, &p, true).unwrap();
+        write_part(&f, p.clone(), true).unwrap();
         let back = PartData::read(&f).unwrap();
         assert_eq!(back, p);
         assert!(read_file_root_names(&f).contains(&"PART_0007".to_string()));
         // Float positions: what comes back is the f32 rounding.
-        write_part(&f, &p, false).unwrap();
+        write_part(&f, p.clone(), false).unwrap();
         assert_eq!(
             PartData::read(&f).unwrap().pos[0],
             [0.1f32 as f64, 0.2f32 as f64, 0.3f32 as f64]
         );
         p.rhop.pop();
         assert!(matches!(
-            write_part(&f, &p, true),
+            write_part(&f, p.clone(), true),
             Err(Bi4Error::Encode { .. })
         ));
         std::fs::remove_dir_all(dir).ok();
@@ -1097,7 +1098,7 @@ mod tests {
             rhop: vec![1.0],
             ..Default::default()
         }
-        .to_item(false)
+        .into_item(false)
         .unwrap();
         root.items[0].arrays.retain(|a| a.name != "Vel");
         let f = Bi4File {

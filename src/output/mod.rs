@@ -7,6 +7,7 @@
 pub mod csv;
 pub mod dtinfo;
 pub mod format;
+pub mod memory;
 pub mod parts;
 pub mod runlog;
 
@@ -17,10 +18,10 @@ use anyhow::{Context, Result};
 use crate::io::bi4::{self, Item};
 use crate::io::partdata::{write_part, PartData, CODE_HEAD, CODE_INFO, CODE_OUT};
 use crate::io::vtk::{write_points, VtkArray, VtkData};
-use crate::particles::ParticleSet;
+use crate::particles::Blocks;
 use crate::scene::Scene;
 use crate::solver::exclusion::OutParticle;
-use crate::solver::Snapshot;
+use crate::solver::{NnSnapshot, Snapshot};
 use parts::{PartStats, RunId};
 
 /// What to save (`-sv:binx,vtk,csv,none`, `-svres`).
@@ -54,14 +55,14 @@ pub struct RunOutput {
 
 impl RunOutput {
     /// Creates the folders and writes `Part_Head.ibi4`.
-    pub fn create(dir: &Path, dirdataout: &str, save: SaveOptions, id: RunId, scene: &Scene, ps: &ParticleSet, first_part: u32) -> Result<RunOutput> {
+    pub fn create(dir: &Path, dirdataout: &str, save: SaveOptions, id: RunId, scene: &Scene, blocks: &Blocks, first_part: u32) -> Result<RunOutput> {
         let data = dir.join(dirdataout);
         std::fs::create_dir_all(&data).with_context(|| format!("creating {}", data.display()))?;
         if save.vtk {
             std::fs::create_dir_all(dir.join("vtks")).with_context(|| format!("creating {}/vtks", dir.display()))?;
         }
-        let head = parts::head_item(scene, ps, &id, first_part);
-        let out_root = parts::out_root(scene, ps, &id, id.nortimes);
+        let head = parts::head_item(scene, blocks, &id, first_part);
+        let out_root = parts::out_root(scene, blocks, &id, id.nortimes);
         let o = RunOutput {
             dir: dir.to_path_buf(),
             data,
@@ -84,19 +85,26 @@ impl RunOutput {
     pub fn save_part(
         &mut self,
         scene: &Scene,
-        ps: &ParticleSet,
+        blocks: &Blocks,
         cpart: u32,
         time: f64,
         step: u64,
-        snap: &Snapshot,
+        snap: Snapshot,
         out: &[OutParticle],
         stats: &PartStats,
         domain: ([f64; 3], [f64; 3]),
         run_time: f64,
     ) -> Result<()> {
+        if self.save.vtk {
+            self.save_vtk(cpart, &snap, scene, blocks)?;
+        }
+        if self.save.csv {
+            self.save_csv(cpart, time, &snap, scene, blocks)?;
+        }
         let nort = self.id.nortimes;
+        let extra = snap.nn.map(nn_arrays).unwrap_or_default();
         let pd = PartData {
-            header: parts::header(scene, ps, &self.id, nort),
+            header: parts::header(scene, blocks, &self.id, nort),
             cpart,
             time,
             step: step as u32,
@@ -105,16 +113,16 @@ impl RunOutput {
             domain_min: domain.0,
             domain_max: domain.1,
             extra_values: stats.values(nort),
-            idp: snap.idp.clone(),
-            pos: snap.pos.clone(),
-            vel: snap.vel.clone(),
-            rhop: snap.rho.clone(),
-            extra: nn_arrays(snap),
+            idp: snap.idp,
+            pos: snap.pos,
+            vel: snap.vel,
+            rhop: snap.rho,
+            extra,
         };
         if self.save.binx {
             let name = format!("Part_{cpart:04}.bi4");
-            write_part(self.data.join(&name), &pd, scene.save_pos_double)?;
-            let (root, entry) = parts::info_items(&pd, parts::header(scene, ps, &self.id, false), run_time, stats.timesim)?;
+            let (root, entry) = parts::info_items(&pd, parts::header(scene, blocks, &self.id, false), run_time, stats.timesim)?;
+            write_part(self.data.join(&name), pd, scene.save_pos_double)?;
             if self.info_items.is_empty() {
                 self.info_items.push(root);
             }
@@ -130,21 +138,15 @@ impl RunOutput {
                 bi4::write_file(self.data.join("PartOut_000.obi4"), CODE_OUT, &all)?;
             }
         }
-        if self.save.vtk {
-            self.save_vtk(cpart, snap, scene, ps)?;
-        }
-        if self.save.csv {
-            self.save_csv(cpart, time, snap, scene, ps)?;
-        }
         Ok(())
     }
 
-    fn types(snap: &Snapshot, ps: &ParticleSet) -> Vec<u8> {
+    fn types(snap: &Snapshot, blocks: &Blocks) -> Vec<u8> {
         // Ids are GenCase ids: the block table gives the kind.
-        snap.idp.iter().map(|&id| ps.block_of(id).map_or(3, |b| ps.blocks[b].kind.type_code())).collect()
+        snap.idp.iter().map(|&id| blocks.block_of(id).map_or(3, |b| blocks[b].kind.type_code())).collect()
     }
 
-    fn save_vtk(&self, cpart: u32, snap: &Snapshot, scene: &Scene, ps: &ParticleSet) -> Result<()> {
+    fn save_vtk(&self, cpart: u32, snap: &Snapshot, scene: &Scene, blocks: &Blocks) -> Result<()> {
         let tait = crate::solver::eos::Tait::new(scene.b, scene.rho0, scene.gamma);
         let pts: Vec<[f32; 3]> = snap.pos.iter().map(|p| p.map(|c| c as f32)).collect();
         let mut arrays = vec![
@@ -152,7 +154,7 @@ impl RunOutput {
             VtkArray::new("Vel", VtkData::F32x3(snap.vel.clone())),
             VtkArray::new("Rhop", VtkData::F32(snap.rho.clone())),
             VtkArray::new("Press", VtkData::F32(snap.rho.iter().map(|&r| tait.press(r)).collect())),
-            VtkArray::new("Type", VtkData::I16(Self::types(snap, ps).into_iter().map(|t| t as i16).collect())),
+            VtkArray::new("Type", VtkData::I16(Self::types(snap, blocks).into_iter().map(|t| t as i16).collect())),
         ];
         if let Some(nn) = &snap.nn {
             arrays.extend(nn.columns().map(|(n, v)| VtkArray::new(n, VtkData::F32(v.to_vec()))));
@@ -161,10 +163,10 @@ impl RunOutput {
         Ok(())
     }
 
-    fn save_csv(&self, cpart: u32, time: f64, snap: &Snapshot, scene: &Scene, ps: &ParticleSet) -> Result<()> {
+    fn save_csv(&self, cpart: u32, time: f64, snap: &Snapshot, scene: &Scene, blocks: &Blocks) -> Result<()> {
         use std::fmt::Write as _;
         let tait = crate::solver::eos::Tait::new(scene.b, scene.rho0, scene.gamma);
-        let types = Self::types(snap, ps);
+        let types = Self::types(snap, blocks);
         let nb = types.iter().filter(|&&t| t != 3).count();
         let mut s = String::new();
         let _ = writeln!(s, "TimeStep [s];Np;Nbound;Nfixed;Nmoving;Nfloat;Nfluid");
@@ -216,6 +218,7 @@ impl RunOutput {
 
 
 /// The rheology arrays of a multiphase run's Part file.
-fn nn_arrays(snap: &Snapshot) -> Vec<bi4::Array> {
-    snap.nn.iter().flat_map(|nn| nn.columns()).map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v.to_vec()))).collect()
+fn nn_arrays(nn: NnSnapshot) -> Vec<bi4::Array> {
+    let [a, b, c] = crate::io::partdata::RHEOLOGY_ARRAYS;
+    [(a, nn.visc_eff), (b, nn.shear_rate), (c, nn.stress)].into_iter().map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v))).collect()
 }

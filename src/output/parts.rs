@@ -5,7 +5,7 @@
 
 use crate::io::bi4::{Array, ArrayData, Item, Value};
 use crate::io::partdata::{PartData, PartHeader, CODE_PART};
-use crate::particles::{BlockKind, ParticleSet};
+use crate::particles::{BlockKind, Blocks};
 use crate::scene::{Dim, Scene};
 use crate::solver::exclusion::OutParticle;
 
@@ -27,7 +27,7 @@ fn peri_mode(scene: &Scene) -> i32 {
 }
 
 /// The root values shared by Part, PartInfo and (partly) PartOut.
-pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) -> PartHeader {
+pub fn header(scene: &Scene, blocks: &Blocks, id: &RunId, placeholder: bool) -> PartHeader {
     PartHeader {
         piece: 0,
         npiece: 1,
@@ -44,11 +44,11 @@ pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) ->
         peri_yinc: scene.periodic[1].unwrap_or_default(),
         peri_zinc: scene.periodic[2].unwrap_or_default(),
         axis_div: 0,
-        case_np: ps.case_np(),
-        case_nfixed: ps.count(BlockKind::Fixed),
-        case_nmoving: ps.count(BlockKind::Moving),
-        case_nfloat: ps.count(BlockKind::Floating),
-        case_nfluid: ps.count(BlockKind::Fluid),
+        case_np: blocks.case_np(),
+        case_nfixed: blocks.count(BlockKind::Fixed),
+        case_nmoving: blocks.count(BlockKind::Moving),
+        case_nfloat: blocks.count(BlockKind::Floating),
+        case_nfluid: blocks.count(BlockKind::Fluid),
         case_pos_min: scene.case_min,
         case_pos_max: scene.case_max,
         np_dynamic: false,
@@ -67,18 +67,18 @@ pub fn header(scene: &Scene, ps: &ParticleSet, id: &RunId, placeholder: bool) ->
 }
 
 /// The `CaseNp`..`CaseNfluid` values that close the Part_Head and PartOut roots.
-fn case_counts(ps: &ParticleSet) -> [(&'static str, Value); 5] {
+fn case_counts(blocks: &Blocks) -> [(&'static str, Value); 5] {
     [
-        ("CaseNp", Value::Ullong(ps.case_np())),
-        ("CaseNfixed", Value::Ullong(ps.count(BlockKind::Fixed))),
-        ("CaseNmoving", Value::Ullong(ps.count(BlockKind::Moving))),
-        ("CaseNfloat", Value::Ullong(ps.count(BlockKind::Floating))),
-        ("CaseNfluid", Value::Ullong(ps.count(BlockKind::Fluid))),
+        ("CaseNp", Value::Ullong(blocks.case_np())),
+        ("CaseNfixed", Value::Ullong(blocks.count(BlockKind::Fixed))),
+        ("CaseNmoving", Value::Ullong(blocks.count(BlockKind::Moving))),
+        ("CaseNfloat", Value::Ullong(blocks.count(BlockKind::Floating))),
+        ("CaseNfluid", Value::Ullong(blocks.count(BlockKind::Fluid))),
     ]
 }
 
 /// `Part_Head.ibi4` root item (spec §5.5, order of the real file).
-pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId, first_part: u32) -> Item {
+pub fn head_item(scene: &Scene, blocks: &Blocks, id: &RunId, first_part: u32) -> Item {
     use Value::*;
     let mut it = Item::new("JPartDataHead");
     let vals: Vec<(&str, Value)> = vec![
@@ -115,11 +115,11 @@ pub fn head_item(scene: &Scene, ps: &ParticleSet, id: &RunId, first_part: u32) -
         ("MassFluid", Double(scene.mass_fluid as f32 as f64)),
         ("Gravity", Float3(scene.gravity.map(|g| g as f32))),
     ];
-    let vals = vals.into_iter().chain(case_counts(ps));
+    let vals = vals.into_iter().chain(case_counts(blocks));
     it.values = vals.map(|(n, v)| (n.to_string(), v)).collect();
     let mut mk = Item::new("MkBlocks");
-    mk.set_value("Count", Uint(ps.blocks.len() as u32));
-    for (i, b) in ps.blocks.iter().enumerate() {
+    mk.set_value("Count", Uint(blocks.len() as u32));
+    for (i, b) in blocks.iter().enumerate() {
         let kind = match b.kind {
             BlockKind::Fixed => "Fixed",
             BlockKind::Moving => "Moving",
@@ -206,20 +206,24 @@ impl PartStats {
 /// Turns a PartData's root item into the PartInfo root (values only) or its PART child into
 /// a hidden values-only PartInfo entry.
 pub fn info_items(part: &PartData, real_header: PartHeader, run_time: f64, timesim: f64) -> crate::io::bi4::Result<(Item, Item)> {
-    let mut p = part.clone();
-    p.header = real_header;
-    p.idp.clear();
-    p.pos.clear();
-    p.vel.clear();
-    p.rhop.clear();
-    p.run_time = run_time;
-    p.extra.clear();
+    // The values only: the arrays are not copied.
+    let mut p = PartData {
+        header: real_header,
+        run_time,
+        extra_values: part.extra_values.clone(),
+        idp: Vec::new(),
+        pos: Vec::new(),
+        vel: Vec::new(),
+        rhop: Vec::new(),
+        extra: Vec::new(),
+        ..*part
+    };
     for (n, v) in p.extra_values.iter_mut() {
         if n == "timesim" {
             *v = Value::Double(timesim);
         }
     }
-    let mut root = p.to_item(false)?;
+    let mut root = p.into_item(false)?;
     let mut child = root.items.pop().unwrap_or_else(|| Item::new(format!("PART_{:04}", part.cpart)));
     child.arrays.clear();
     child.hide = true;
@@ -228,7 +232,7 @@ pub fn info_items(part: &PartData, real_header: PartHeader, run_time: f64, times
 }
 
 /// PartOut root values (spec §5.5, order of the real file).
-pub fn out_root(scene: &Scene, ps: &ParticleSet, id: &RunId, app_placeholder: bool) -> Item {
+pub fn out_root(scene: &Scene, blocks: &Blocks, id: &RunId, app_placeholder: bool) -> Item {
     use Value::*;
     let mut it = Item::new("JPartOutBi4");
     let vals: Vec<(&str, Value)> = vec![
@@ -245,7 +249,7 @@ pub fn out_root(scene: &Scene, ps: &ParticleSet, id: &RunId, app_placeholder: bo
         ("RhopMin", Float(scene.rhop_out.0 as f32)),
         ("RhopMax", Float(scene.rhop_out.1 as f32)),
     ];
-    let vals = vals.into_iter().chain(case_counts(ps));
+    let vals = vals.into_iter().chain(case_counts(blocks));
     it.values = vals.map(|(n, v)| (n.to_string(), v)).collect();
     it
 }

@@ -239,12 +239,29 @@ pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &m
 }
 
 /// Applies `perm` (new -> old) to `v`, using `tmp` as scratch (no allocation once warm), in
-/// parallel: a gather, every element written once.
+/// parallel: a gather, every element written once. `v` and `tmp` swap their storage.
 pub fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[u32], tmp: &mut Vec<T>) {
     tmp.clear();
     let src = &v[..];
     tmp.par_extend(perm.par_iter().with_min_len(PAR_MIN).map(|&o| src[o as usize]));
     std::mem::swap(v, tmp);
+}
+
+/// [`permute`] through one scratch buffer of 24-byte elements, viewed as `T`, with a copy
+/// back: one buffer serves arrays of every element type up to 24 bytes, where a typed buffer
+/// per type held 21 to 45 more bytes per particle for the whole run. The copy is a memcpy of
+/// what the gather just wrote, a few percent of the sort.
+pub fn permute_via<T: bytemuck::Pod + Send + Sync>(v: &mut [T], perm: &[u32], buf: &mut Vec<[f64; 3]>) {
+    const { assert!(std::mem::size_of::<T>() <= 24 && 24 % std::mem::size_of::<T>() == 0 && std::mem::align_of::<T>() <= 8) };
+    let n = v.len();
+    let words = (n * std::mem::size_of::<T>()).div_ceil(24);
+    if buf.len() < words {
+        buf.resize(words, [0.0; 3]);
+    }
+    let tmp = &mut bytemuck::cast_slice_mut::<[f64; 3], T>(&mut buf[..words])[..n];
+    let src = &*v;
+    tmp.par_iter_mut().zip(perm.par_iter()).with_min_len(PAR_MIN).for_each(|(d, &o)| *d = src[o as usize]);
+    v.copy_from_slice(tmp);
 }
 
 /// Elements per task of the sorts' parallel loops (below it a loop stays on one thread).

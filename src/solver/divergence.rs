@@ -31,15 +31,18 @@
 //! of the failing step (the integrators keep it in their `_m` arrays), so the Part written is
 //! the last good state.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
 use std::fmt;
 
 use super::exclusion::OutParticle;
-use super::{DtEval, Solver};
+use rayon::prelude::*;
+
+use super::cells::Grid;
+use super::{DtEval, Group, Solver};
 use crate::io::partdata::{MOTIVE_DENSITY, MOTIVE_MOVEMENT};
 use crate::output::format::{g, kint};
-use crate::particles::ParticleSet;
-use crate::scene::{Ddt, Dim, Scene};
+use crate::particles::Blocks;
+use crate::scene::{Ddt, Scene};
 
 /// The speed bound is this many times the case's speed of sound.
 pub const SPEED_FACTOR: f64 = 2.0;
@@ -306,11 +309,11 @@ impl Health {
 /// Fills in what the solver could not know (the culprit's mk, its neighbours in the state kept)
 /// and the likely causes, from simple rules on the scene, the dt history and the initial
 /// particles. Done once, when the run stops: brute-force passes are fine here.
-pub fn diagnose(d: &mut Divergence, s: &Solver, health: &Health, initial: &ParticleSet) {
+pub fn diagnose(d: &mut Divergence, s: &Solver, health: &Health, blocks: &Blocks) {
     let sc = &s.scene;
     let support = 2.0 * sc.h;
     if let Some(c) = d.culprit.as_mut() {
-        c.mk = initial.block_of(c.idp).map(|b| initial.blocks[b].mk);
+        c.mk = blocks.block_of(c.idp).map(|b| blocks[b].mk);
         let p = c.kept_pos();
         let near = |pos: &[[f64; 3]], idp: &[u32]| {
             pos.iter().zip(idp).filter(|(q, &i)| i != c.idp && (0..3).map(|k| (q[k] - p[k]).powi(2)).sum::<f64>() < support * support).count()
@@ -355,11 +358,11 @@ pub fn diagnose(d: &mut Divergence, s: &Solver, health: &Health, initial: &Parti
             now.unwrap_or_default()
         ));
     }
-    if let Some((dist, a, b)) = closest_pair(&initial.pos, sc.dp, sc.dim == Dim::D3) {
+    if let Some((dist, a, b)) = s.start.closest {
         if dist < 0.5 * sc.dp {
-            let name = |i: usize| {
-                let blk = &initial.blocks[initial.block[i] as usize];
-                format!("Idp {} ({} mk {})", initial.idp[i], blk.kind.xml_name(), blk.mk)
+            let name = |id: u32| match blocks.block_of(id).map(|b| &blocks[b]) {
+                Some(blk) => format!("Idp {id} ({} mk {})", blk.kind.xml_name(), blk.mk),
+                None => format!("Idp {id}"),
             };
             causes.push(format!(
                 "particles too close at the start: {} and {} are {} m apart ({:.2} dp); overlapping fills or shapes give such pairs",
@@ -371,7 +374,7 @@ pub fn diagnose(d: &mut Divergence, s: &Solver, health: &Health, initial: &Parti
         }
     }
     let (lo, hi) = (sc.rhop_out.0 as f32, sc.rhop_out.1 as f32);
-    let outside = (0..initial.len()).filter(|&i| !initial.kind_of(i).is_bound() && !(initial.rhop[i] >= lo && initial.rhop[i] <= hi)).count();
+    let outside = s.start.rho_outside;
     if outside > 0 {
         causes.push(format!(
             "RhopOut too narrow: {} fluid particles start with a density outside [RhopOutMin, RhopOutMax] = [{}, {}] kg/m^3 and are excluded in the first step",
@@ -395,59 +398,106 @@ fn limiting(e: &DtEval) -> (f64, &'static str) {
         .unwrap_or((d.dt, "dt"))
 }
 
-/// The closest two points (distance, indices), found on a hash grid of cells `cell` wide;
-/// pairs farther apart than `cell` may be missed, which is all the rule needs.
-pub fn closest_pair(pos: &[[f64; 3]], cell: f64, d3: bool) -> Option<(f64, usize, usize)> {
-    if !(cell > 0.0) {
+/// What the diagnosis needs of the state a run started from, taken when the solver is built:
+/// the case's particles are not kept for the run (they would be a quarter of its memory).
+#[derive(Debug, Clone, Default)]
+pub struct Start {
+    /// The closest two particles, fluid or boundary, within dp of each other: distance, Idps.
+    pub closest: Option<(f64, u32, u32)>,
+    /// Fluid particles whose density is outside [RhopOutMin, RhopOutMax].
+    pub rho_outside: usize,
+}
+
+impl Start {
+    /// From the groups as the solver's first sort left them (cells of `grid`, begin tables).
+    pub(crate) fn of(grid: &Grid, fluid: &Group, bound: &Group, dp: f64, rho_range: (f32, f32)) -> Start {
+        let (lo, hi) = rho_range;
+        Start { closest: closest_pair(grid, [fluid, bound], dp), rho_outside: fluid.rho.iter().filter(|&&r| !(r >= lo && r <= hi)).count() }
+    }
+}
+
+/// The closest two particles of the groups within `within` of each other (distance, Idps),
+/// through the cell tables of `grid`: one neighbour search, as a step does.
+pub(crate) fn closest_pair(grid: &Grid, groups: [&Group; 2], within: f64) -> Option<(f64, u32, u32)> {
+    if !(within > 0.0) {
         return None;
     }
-    let key = |p: &[f64; 3]| [(p[0] / cell).floor() as i64, if d3 { (p[1] / cell).floor() as i64 } else { 0 }, (p[2] / cell).floor() as i64];
-    let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
-    for (i, p) in pos.iter().enumerate() {
-        if p.iter().all(|x| x.is_finite()) {
-            grid.entry(key(p)).or_default().push(i);
-        }
-    }
-    let mut best: Option<(f64, usize, usize)> = None;
-    let ys: &[i64] = if d3 { &[-1, 0, 1] } else { &[0] };
-    for (k, list) in &grid {
-        for dx in -1..=1 {
-            for &dy in ys {
-                for dz in -1..=1 {
-                    let Some(other) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) else { continue };
-                    for &i in list {
-                        for &j in other {
-                            if j <= i {
-                                continue;
-                            }
-                            let d2: f64 = (0..3).map(|c| (pos[i][c] - pos[j][c]).powi(2)).sum();
-                            if best.is_none_or(|b| d2 < b.0) {
-                                best = Some((d2, i, j));
+    let o = grid.origin;
+    let best = |a: Option<(f64, u32, u32)>, b: Option<(f64, u32, u32)>| match (a, b) {
+        (Some(x), Some(y)) => Some(if y.0 < x.0 || (y.0 == x.0 && (y.1, y.2) < (x.1, x.2)) { y } else { x }),
+        (x, None) => x,
+        (None, y) => y,
+    };
+    (0..2)
+        .map(|gi| {
+            let g = groups[gi];
+            (0..g.len())
+                .into_par_iter()
+                .with_min_len(4096)
+                .map(|i| {
+                    let p = g.pos[i];
+                    let rel = [(p[0] - o[0]) as f32, (p[1] - o[1]) as f32, (p[2] - o[2]) as f32];
+                    let spans = grid.spans(rel, within as f32);
+                    let mut near: Option<(f64, u32, u32)> = None;
+                    // Each pair once: the other group only from the fluid side.
+                    for oi in gi..2 {
+                        let other = groups[oi];
+                        if other.is_empty() {
+                            continue;
+                        }
+                        for (lo, hi) in spans.ranges(&other.begin) {
+                            for j in lo..hi {
+                                if oi == gi && j <= i {
+                                    continue;
+                                }
+                                let q = other.pos[j];
+                                let d = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+                                let (a, b) = (g.idp[i].min(other.idp[j]), g.idp[i].max(other.idp[j]));
+                                near = best(near, Some((d, a, b)));
                             }
                         }
                     }
-                }
-            }
-        }
-    }
-    best.map(|(d2, i, j)| (d2.sqrt(), i, j))
+                    near
+                })
+                .reduce(|| None, best)
+        })
+        .fold(None, best)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::{sort_group, Scratch};
 
     #[test]
     fn closest_pair_on_a_lattice_with_one_intruder() {
         let dp = 0.01;
-        let mut pos: Vec<[f64; 3]> = (0..20).flat_map(|i| (0..10).map(move |k| [i as f64 * dp, 0.0, k as f64 * dp])).collect();
-        let (d, _, _) = closest_pair(&pos, dp, false).expect("pairs");
+        let grid = Grid::search([-0.05, 0.0, -0.05], [0.3, 0.0, 0.2], 0.013, false);
+        let group = |pos: Vec<[f64; 3]>, first: u32| {
+            let mut g = Group { idp: (first..first + pos.len() as u32).collect(), pos, ..Group::default() };
+            g.resize_aux();
+            sort_group(&grid, &mut g, &mut Scratch::default(), &mut Vec::new());
+            g
+        };
+        let lattice: Vec<[f64; 3]> = (0..20).flat_map(|i| (0..10).map(move |k| [i as f64 * dp, 0.0, k as f64 * dp])).collect();
+        let wall: Vec<[f64; 3]> = (0..20).map(|i| [i as f64 * dp, 0.0, -dp]).collect();
+        let (f, b) = (group(lattice.clone(), 0), group(wall.clone(), 1000));
+        let (d, _, _) = closest_pair(&grid, [&f, &b], dp).expect("pairs");
         assert!((d - dp).abs() < 1e-12, "lattice spacing {d}");
+        // An intruder in the fluid, then one in the wall closer still: each is found, with the
+        // other particle of its pair, across the groups too.
+        let mut pos = lattice.clone();
         pos.push([0.053, 0.0, 0.041]);
-        let (d, i, j) = closest_pair(&pos, dp, false).expect("pairs");
-        println!("intruder: {d} m between {i} and {j}");
-        assert_eq!(j, pos.len() - 1);
+        let f = group(pos, 0);
+        let (d, a, b2) = closest_pair(&grid, [&f, &b], dp).expect("pairs");
+        println!("intruder: {d} m between {a} and {b2}");
+        assert_eq!((a, b2), (54, 200));
         assert!((d - (0.003f64.powi(2) + 0.001f64.powi(2)).sqrt()).abs() < 1e-12);
-        assert!(closest_pair(&pos[..1], dp, false).is_none());
+        let mut w = wall.clone();
+        w.push([0.1, 0.0, -0.0005]);
+        let (d, a, b2) = closest_pair(&grid, [&f, &group(w, 1000)], dp).expect("pairs");
+        assert_eq!((a, b2), (100, 1020), "{d}");
+        assert!((d - 0.0005).abs() < 1e-12);
+        assert!(closest_pair(&grid, [&group(lattice[..1].to_vec(), 0), &Group::default()], dp).is_none());
     }
 }

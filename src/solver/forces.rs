@@ -50,6 +50,11 @@ pub struct Hot {
 }
 
 impl Hot {
+    /// Bytes held (capacity), for the memory report.
+    pub fn bytes(&self) -> usize {
+        let f = [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.rho, &self.irho, &self.press, &self.tens, &self.eta];
+        4 * f.iter().map(|v| v.capacity()).sum::<usize>() + 24 * self.tau.capacity() + self.phase.capacity()
+    }
     pub fn len(&self) -> usize {
         self.x.len()
     }
@@ -304,15 +309,16 @@ pub fn fluid_forces<I: Isa, const D3: bool, K: Kernel, V: ViscoTerm, D: DdtTerm,
     grad: &mut [Sym],
 ) -> Counts {
     let n = fl.len();
-    assert!(ace.len() == n && ar.len() == n && shift.len() == n);
+    assert!(ace.len() == n && ar.len() == n && shift.len() == if S::ACTIVE { n } else { 0 });
     assert!(!V::SPS || (grad.len() == n && fl.tau.len() == n && ghosts.fluid.hot.tau.len() == ghosts.fluid.hot.len()));
     // One gradient chunk per particle chunk; empty ones without SPS (nothing is written).
     let nchunks = n.div_ceil(CHUNK);
     let grad_c: Vec<&mut [Sym]> = if V::SPS { grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
+    let shift_c: Vec<&mut [[f32; 4]]> = if S::ACTIVE { shift.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [[f32; 4]]>::default()).collect() };
     let support = pc.ks2.sqrt();
     ace.par_chunks_mut(CHUNK)
         .zip(ar.par_chunks_mut(CHUNK))
-        .zip(shift.par_chunks_mut(CHUNK))
+        .zip(shift_c.into_par_iter())
         .zip(grad_c.into_par_iter())
         .enumerate()
         // One scratch per rayon job, not per chunk: zeroing 40 KB per 256 particles was a few

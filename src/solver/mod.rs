@@ -96,7 +96,15 @@ impl Group {
     /// The particles of `ps` of the kinds `want` accepts; with `block_phase` (multiphase) each
     /// gets its block's phase index.
     fn from_set(ps: &ParticleSet, want: impl Fn(BlockKind) -> bool, block_phase: Option<&[Option<u8>]>) -> Group {
-        let mut g = Group::default();
+        let n = (0..ps.len()).filter(|&i| want(ps.kind_of(i))).count();
+        let mut g = Group {
+            idp: Vec::with_capacity(n),
+            pos: Vec::with_capacity(n),
+            vel: Vec::with_capacity(n),
+            rho: Vec::with_capacity(n),
+            phase: Vec::with_capacity(if block_phase.is_some() { n } else { 0 }),
+            ..Group::default()
+        };
         for i in 0..ps.len() {
             if want(ps.kind_of(i)) {
                 g.idp.push(ps.idp[i]);
@@ -159,7 +167,6 @@ impl Group {
         self.motive.resize(n, 0);
         self.ace.resize(n, [0.0; 3]);
         self.ar.resize(n, 0.0);
-        self.shift.resize(n, [0.0; 4]);
     }
 }
 
@@ -202,12 +209,8 @@ pub(crate) const ROWS: usize = 4096;
 struct Scratch {
     cell: Vec<u32>,
     perm: Vec<u32>,
-    t_u32: Vec<u32>,
+    /// The positions' swap partner, and every other array's scratch (`cells::permute_via`).
     t_f64x3: Vec<[f64; 3]>,
-    t_f32x3: Vec<[f32; 3]>,
-    t_f32: Vec<f32>,
-    t_u8: Vec<u8>,
-    t_sym: Vec<Sym>,
 }
 
 /// The multiphase solver's per-scene state: its constants, the instance chosen for the scene,
@@ -422,7 +425,7 @@ fn nn_pick(s: &Scene, g: VelGrad, v: NnVisco) -> NnInteractFn {
 fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: &Group, bd: &Group, gh: &GhostGroups) -> [Vec<f32>; 3] {
     let k = K::new(h, D3);
     let n = fl.len();
-    let (mut ace, mut ar, mut sh, mut grad) = (vec![[0.0f32; 3]; n], vec![0.0f32; n], vec![[0.0f32; 4]; n], vec![[0.0f32; 6]; n]);
+    let (mut ace, mut ar, mut sh, mut grad) = (vec![[0.0f32; 3]; n], vec![0.0f32; n], vec![[0.0f32; 4]; if nc.shift == ShiftMode::None { 0 } else { n }], vec![[0.0f32; 6]; n]);
     let out = Pass1Out { ace: &mut ace, ar: &mut ar, shift: &mut sh, grad: &mut grad };
     multiphase::pass1::<Base, D3, true, false, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out, None);
     let mut eta = vec![0.0f32; n];
@@ -519,6 +522,8 @@ pub struct Solver {
     scratch: Scratch,
     /// Test hook ([`Solver::inject_nan`]): at this step, this fluid particle's new velocity is NaN.
     inject_nan: Option<(u64, u32)>,
+    /// The facts of the first state that a divergence diagnosis reads.
+    pub start: divergence::Start,
 }
 
 /// What a failed step has to undo to give back the state at its start (`Solver::undo`).
@@ -650,6 +655,15 @@ impl Solver {
                 fluid.grad = vec![[0.0; 6]; fluid.len()];
             }
         }
+        // Verlet keeps no x^n (`verlet::start_positions`): only Symplectic needs the positions' memory.
+        if !matches!(scene.step, StepAlgorithm::Symplectic) {
+            fluid.pos_m = Vec::new();
+        }
+        // The shifting sums exist only in a scene that shifts (the interaction takes an empty
+        // slice otherwise).
+        if scene.shifting.mode != ShiftMode::None {
+            fluid.shift = vec![[0.0; 4]; fluid.len()];
+        }
         let bound = Group::from_set(ps, |k| k != BlockKind::Fluid, None);
         for g in [&fluid, &bound] {
             for (i, p) in g.pos.iter().enumerate() {
@@ -691,12 +705,17 @@ impl Solver {
             vel_max: 0.0,
             scratch: Scratch::default(),
             inject_nan: None,
+            start: divergence::Start::default(),
         };
         sort_group(&s.search, &mut s.bound, &mut s.scratch, &mut Vec::new());
         s.bound.resize_aux();
+        // Walls keep only their density's memory: their motion is imposed, so they have no
+        // position or velocity memory and no acceleration.
+        (s.bound.pos_m, s.bound.vel_m, s.bound.ace) = (Vec::new(), Vec::new(), Vec::new());
         s.bound.hot = Hot::default();
         build_hot(&s.search, &s.tait, &[], &mut s.bound, s.scene.kernel == KernelKind::Cubic, false);
         s.divide()?;
+        s.start = divergence::Start::of(&s.search, &s.fluid, &s.bound, s.scene.dp, (s.limits.rho_min, s.limits.rho_max));
         Ok(s)
     }
 
@@ -946,7 +965,12 @@ impl Solver {
                 }
                 // The shift buffer is taken out for the update so no copy is made.
                 let sh = std::mem::take(&mut self.fluid.shift);
-                verlet::fluid(&mut self.fluid, dt, euler, g, shifted.then_some(&sh[..]), &self.limits, d3);
+                let shift = shifted.then_some(&sh[..]);
+                verlet::fluid(&mut self.fluid, dt, euler, g, shift, &self.limits, d3);
+                let hook = self.inject_nan.is_some_and(|(step, _)| step == self.nstep + 1);
+                if hook || self.fluid.motive.iter().any(|&m| m >= DIVERGED) {
+                    self.fluid.pos_m = verlet::start_positions(&self.fluid, dt, g, shift, d3);
+                }
                 self.fluid.shift = sh;
                 self.check_update(Undo::Fluid, dt, &eval)?;
                 verlet::bound(&mut self.bound, dt, euler, rho0);
@@ -1021,22 +1045,36 @@ impl Solver {
         (dmin, dmax, nct)
     }
 
-    /// Bytes held by the particle and cell arrays.
+    /// Bytes held by the particle and cell arrays (their capacity), by what they hold, both
+    /// groups together: the memory report of Run.out.
+    pub fn memory(&self) -> Vec<(&'static str, usize)> {
+        fn cap<T>(v: &Vec<T>) -> usize {
+            v.capacity() * std::mem::size_of::<T>()
+        }
+        let both = |f: &dyn Fn(&Group) -> usize| f(&self.fluid) + f(&self.bound);
+        let sc = &self.scratch;
+        let mut m = vec![
+            ("ids, exclusion marks", both(&|g| cap(&g.idp) + cap(&g.motive))),
+            ("positions (f64)", both(&|g| cap(&g.pos))),
+            ("velocities, densities", both(&|g| cap(&g.vel) + cap(&g.rho))),
+            ("integrator memory", both(&|g| cap(&g.pos_m) + cap(&g.vel_m) + cap(&g.rho_m))),
+            ("accelerations, drho/dt", both(&|g| cap(&g.ace) + cap(&g.ar))),
+            ("shifting sums", both(&|g| cap(&g.shift))),
+            ("SPS stresses, phases", both(&|g| cap(&g.tau) + cap(&g.grad) + cap(&g.phase))),
+            ("hot f32 copy", both(&|g| g.hot.bytes())),
+            ("cell tables", both(&|g| cap(&g.begin)) + cap(&sc.cell) + cap(&sc.perm)),
+            ("sort scratch", cap(&sc.t_f64x3)),
+            ("periodic copies", self.ghosts.fluid.bytes() + self.ghosts.bound.bytes()),
+        ];
+        if let Some(n) = &self.nn {
+            m.push(("velocity gradients, neighbour lists", cap(&n.buffers.grad) + n.buffers.pairs.bytes()));
+        }
+        m
+    }
+
+    /// The sum of [`Solver::memory`].
     pub fn memory_bytes(&self) -> usize {
-        let per = |g: &Group| {
-            g.idp.capacity() * 4
-                + (g.pos.capacity() + g.pos_m.capacity()) * 24
-                + (g.vel.capacity() + g.vel_m.capacity() + g.ace.capacity()) * 12
-                + (g.rho.capacity() + g.rho_m.capacity() + g.ar.capacity()) * 4
-                + g.motive.capacity()
-                + g.shift.capacity() * 16
-                + g.begin.capacity() * 4
-                + g.hot.x.capacity() * 4 * 9
-                + (g.tau.capacity() + g.grad.capacity() + g.hot.tau.capacity()) * 24
-                + g.phase.capacity() * 2
-                + g.hot.eta.capacity() * 4
-        };
-        per(&self.fluid) + per(&self.bound) + self.nn.as_ref().map_or(0, |n| n.buffers.grad.capacity() * 24 + n.buffers.pairs.bytes())
+        self.memory().iter().map(|e| e.1).sum()
     }
 
     /// Excluded particles since the last call.
@@ -1047,10 +1085,16 @@ impl Solver {
     /// The current particles in id order (for output): ids, positions, velocities, densities.
     pub fn snapshot(&self) -> Snapshot {
         let n = self.np();
-        let mut order: Vec<(u32, bool, usize)> = Vec::with_capacity(n);
-        order.extend((0..self.bound.len()).map(|i| (self.bound.idp[i], true, i)));
-        order.extend((0..self.fluid.len()).map(|i| (self.fluid.idp[i], false, i)));
-        order.sort_unstable_by_key(|e| e.0);
+        // Where each id is (index·2 + 1 for a boundary particle), by id: 4 bytes per id of the
+        // case and one pass, where a sorted list of (id, group, index) took 16 and a sort.
+        let ids = self.bound.idp.iter().chain(&self.fluid.idp).max().map_or(0, |&m| m as usize + 1);
+        let mut slot = vec![u32::MAX; ids];
+        for (i, &id) in self.bound.idp.iter().enumerate() {
+            slot[id as usize] = (i as u32) << 1 | 1;
+        }
+        for (i, &id) in self.fluid.idp.iter().enumerate() {
+            slot[id as usize] = (i as u32) << 1;
+        }
         let fields = self.nn.as_ref().map(|nn| {
             let d3 = self.scene.dim == Dim::D3;
             let f = match (d3, self.scene.kernel) {
@@ -1061,15 +1105,19 @@ impl Solver {
             };
             f(&nn.consts, self.tc.h, &self.search, &self.fluid, &self.bound, &self.ghosts)
         });
-        let mut s = Snapshot::default();
-        for (id, b, i) in order {
+        let mut s = Snapshot { idp: Vec::with_capacity(n), pos: Vec::with_capacity(n), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
+        if fields.is_some() {
+            s.nn = Some(NnSnapshot { visc_eff: Vec::with_capacity(n), shear_rate: Vec::with_capacity(n), stress: Vec::with_capacity(n) });
+        }
+        for (id, &e) in slot.iter().enumerate().filter(|e| *e.1 != u32::MAX) {
+            let (b, i) = (e & 1 == 1, (e >> 1) as usize);
+            let id = id as u32;
             let g = if b { &self.bound } else { &self.fluid };
             s.idp.push(id);
             s.pos.push(g.pos[i]);
             s.vel.push(g.vel[i]);
             s.rho.push(g.rho[i]);
-            if let Some(f) = &fields {
-                let nn = s.nn.get_or_insert_with(NnSnapshot::default);
+            if let (Some(f), Some(nn)) = (&fields, s.nn.as_mut()) {
                 let v = |a: &Vec<f32>| if b { 0.0 } else { a[i] };
                 nn.visc_eff.push(v(&f[0]));
                 nn.shear_rate.push(v(&f[1]));
@@ -1118,21 +1166,24 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     s.cell.par_extend(g.pos.par_iter().zip(&g.motive).with_min_len(cells::PAR_MIN).map(|(&p, &m)| if m != 0 { nc as u32 } else { grid.index(grid.coords(p)) as u32 }));
     g.cells_used = cells::counting_sort(&s.cell, nc, &mut g.begin, &mut s.perm);
     let keep = g.begin[nc] as usize;
-    cells::permute(&mut g.idp, &s.perm, &mut s.t_u32);
     cells::permute(&mut g.pos, &s.perm, &mut s.t_f64x3);
-    cells::permute(&mut g.vel, &s.perm, &mut s.t_f32x3);
-    cells::permute(&mut g.rho, &s.perm, &mut s.t_f32);
-    cells::permute(&mut g.pos_m, &s.perm, &mut s.t_f64x3);
-    cells::permute(&mut g.vel_m, &s.perm, &mut s.t_f32x3);
-    cells::permute(&mut g.rho_m, &s.perm, &mut s.t_f32);
-    cells::permute(&mut g.motive, &s.perm, &mut s.t_u8);
+    if !g.pos_m.is_empty() {
+        cells::permute(&mut g.pos_m, &s.perm, &mut s.t_f64x3);
+    }
+    let buf = &mut s.t_f64x3;
+    cells::permute_via(&mut g.idp, &s.perm, buf);
+    cells::permute_via(&mut g.vel, &s.perm, buf);
+    cells::permute_via(&mut g.rho, &s.perm, buf);
+    cells::permute_via(&mut g.vel_m, &s.perm, buf);
+    cells::permute_via(&mut g.rho_m, &s.perm, buf);
+    cells::permute_via(&mut g.motive, &s.perm, buf);
     let sps = !g.tau.is_empty();
     if sps {
-        cells::permute(&mut g.tau, &s.perm, &mut s.t_sym);
+        cells::permute_via(&mut g.tau, &s.perm, buf);
     }
     let phased = !g.phase.is_empty();
     if phased {
-        cells::permute(&mut g.phase, &s.perm, &mut s.t_u8);
+        cells::permute_via(&mut g.phase, &s.perm, buf);
     }
     for i in keep..g.len() {
         out.push(OutParticle { idp: g.idp[i], pos: g.pos[i], vel: g.vel[i], rho: g.rho[i], motive: g.motive[i] });
@@ -1149,9 +1200,13 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     if phased {
         g.phase.truncate(keep);
     }
-    g.ace.resize(keep, [0.0; 3]);
+    if !g.ace.is_empty() {
+        g.ace.resize(keep, [0.0; 3]);
+    }
     g.ar.resize(keep, 0.0);
-    g.shift.resize(keep, [0.0; 4]);
+    if !g.shift.is_empty() {
+        g.shift.resize(keep, [0.0; 4]);
+    }
     if sps {
         g.tau.truncate(keep);
         g.grad.resize(keep, [0.0; 6]);

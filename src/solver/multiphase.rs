@@ -441,10 +441,12 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
     pairs: Option<&mut PairList>,
 ) -> Counts {
     let n = fl.len();
-    assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == n && fl.phase.len() == n);
+    let shift_on = nc.shift != ShiftMode::None;
+    assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == if shift_on { n } else { 0 } && fl.phase.len() == n);
     assert!(!SPH || out.grad.len() == n);
     let nchunks = n.div_ceil(CHUNK);
     let grad_c: Vec<&mut [Sym]> = if SPH { out.grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
+    let shift_c: Vec<&mut [[f32; 4]]> = if shift_on { out.shift.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [[f32; 4]]>::default()).collect() };
     let pairs_c: Vec<Option<&mut ChunkPairs>> = match pairs {
         Some(p) => {
             p.chunks.resize_with(nchunks, ChunkPairs::default);
@@ -452,13 +454,12 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
         }
         None => (0..nchunks).map(|_| None).collect(),
     };
-    let shift_on = nc.shift != ShiftMode::None;
     let bound_cancels = matches!(nc.shift, ShiftMode::IgnoreBound | ShiftMode::IgnoreFixed);
     let pow = nc.phases.iter().any(|p| p.hbp.n != 1.0);
     out.ace
         .par_chunks_mut(CHUNK)
         .zip(out.ar.par_chunks_mut(CHUNK))
-        .zip(out.shift.par_chunks_mut(CHUNK))
+        .zip(shift_c.into_par_iter())
         .zip(grad_c.into_par_iter())
         .zip(pairs_c.into_par_iter())
         .enumerate()

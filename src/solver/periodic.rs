@@ -39,6 +39,13 @@ pub struct Ghosts {
     perm: Vec<u32>,
 }
 
+impl Ghosts {
+    /// Bytes held (capacity), for the memory report.
+    pub fn bytes(&self) -> usize {
+        self.hot.bytes() + 4 * (self.begin.capacity() + self.src.capacity() + self.cell.capacity() + self.perm.capacity()) + 24 * self.pos.capacity()
+    }
+}
+
 impl Periodicity {
     pub fn is_active(&self) -> bool {
         !self.axes.is_empty()
@@ -47,7 +54,11 @@ impl Periodicity {
     /// Moves particles that left through a periodic face back in, shifted (and their
     /// integrator memory `pos_m` by the same amount, so the next update stays consistent).
     pub fn wrap(&self, pos: &mut [[f64; 3]], pos_m: &mut [[f64; 3]]) {
-        for (p, pm) in pos.iter_mut().zip(pos_m.iter_mut()) {
+        // Verlet keeps no position memory: `pos_m` is empty then.
+        let mut none = [0.0f64; 3];
+        let with_m = !pos_m.is_empty();
+        for (i, p) in pos.iter_mut().enumerate() {
+            let pm = if with_m { &mut pos_m[i] } else { &mut none };
             for &(k, sh) in &self.axes {
                 let sign = if p[k] >= self.max[k] {
                     1.0

@@ -13,40 +13,85 @@ use super::dbc::clamp_rho;
 use super::exclusion::Limits;
 use super::{Group, ROWS};
 
-/// Updates the fluid group in place (n−1 memory in `vel_m`/`rho_m`, which hold the state at n
-/// afterwards, with `pos_m`); sets `motive`.
-pub fn fluid(g: &mut Group, dt: f64, euler: bool, gravity: [f64; 3], shift: Option<&[[f32; 4]]>, lim: &Limits, d3: bool) {
-    let dt205 = 0.5 * dt * dt;
-    let dtv = if euler { dt } else { 2.0 * dt };
-    g.rows(ROWS).into_par_iter().for_each(|mut g| for i in 0..g.len() {
-        let a = g.ace[i];
-        let acc = [a[0] as f64 + gravity[0], a[1] as f64 + gravity[1], a[2] as f64 + gravity[2]];
-        let v = g.vel[i];
-        let (vbase, rbase) = if euler { (v, g.rho[i]) } else { (g.vel_m[i], g.rho_m[i]) };
-        let rnew = (rbase as f64 + dtv * g.ar[i] as f64) as f32;
+/// The step's constants.
+#[derive(Clone, Copy)]
+struct Step {
+    dt: f64,
+    dt205: f64,
+    /// 2dt, or dt on an Euler step.
+    dtv: f64,
+    euler: bool,
+    gravity: [f64; 3],
+    d3: bool,
+}
+
+impl Step {
+    fn new(dt: f64, euler: bool, gravity: [f64; 3], d3: bool) -> Step {
+        Step { dt, dt205: 0.5 * dt * dt, dtv: if euler { dt } else { 2.0 * dt }, euler, gravity, d3 }
+    }
+
+    /// The displacement of a particle moving at `v` with acceleration `a` (gravity excluded).
+    #[inline(always)]
+    fn displacement(&self, v: [f32; 3], a: [f32; 3], shift: Option<[f32; 4]>) -> [f64; 3] {
+        let (dt, dt205, g) = (self.dt, self.dt205, self.gravity);
+        let acc = [a[0] as f64 + g[0], a[1] as f64 + g[1], a[2] as f64 + g[2]];
         let mut dx = [v[0] as f64 * dt + acc[0] * dt205, v[1] as f64 * dt + acc[1] * dt205, v[2] as f64 * dt + acc[2] * dt205];
         if let Some(s) = shift {
             for k in 0..3 {
-                dx[k] += s[g.start + i][k] as f64;
+                dx[k] += s[k] as f64;
             }
         }
-        if !d3 {
+        if !self.d3 {
             dx[1] = 0.0;
         }
+        dx
+    }
+
+    /// A particle's state after the step: position, velocity, density and the displacement.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn advance(&self, pos: [f64; 3], v: [f32; 3], rho: f32, vel_m: [f32; 3], rho_m: f32, a: [f32; 3], ar: f32, shift: Option<[f32; 4]>) -> ([f64; 3], [f32; 3], f32, [f64; 3]) {
+        let (dtv, g) = (self.dtv, self.gravity);
+        let acc = [a[0] as f64 + g[0], a[1] as f64 + g[1], a[2] as f64 + g[2]];
+        let (vbase, rbase) = if self.euler { (v, rho) } else { (vel_m, rho_m) };
+        let rnew = (rbase as f64 + dtv * ar as f64) as f32;
+        let dx = self.displacement(v, a, shift);
         let vnew = [
             (vbase[0] as f64 + acc[0] * dtv) as f32,
-            if d3 { (vbase[1] as f64 + acc[1] * dtv) as f32 } else { 0.0 },
+            if self.d3 { (vbase[1] as f64 + acc[1] * dtv) as f32 } else { 0.0 },
             (vbase[2] as f64 + acc[2] * dtv) as f32,
         ];
+        ([pos[0] + dx[0], pos[1] + dx[1], pos[2] + dx[2]], vnew, rnew, dx)
+    }
+}
+
+/// The positions the last [`fluid`] update started from, x^{n+1} − dx with dx computed again
+/// from v^n (in `vel_m` after the update), the accelerations and the shift: Verlet needs no
+/// memory of x^n, so the solver keeps none (24 bytes per particle), and a step that diverged
+/// gets them back this way for the diagnosis and the Part of the last good state. They are
+/// within an ulp of the f64 positions the step started from (a Part stores f32).
+pub fn start_positions(g: &Group, dt: f64, gravity: [f64; 3], shift: Option<&[[f32; 4]]>, d3: bool) -> Vec<[f64; 3]> {
+    let st = Step::new(dt, false, gravity, d3);
+    (0..g.len())
+        .into_par_iter()
+        .with_min_len(ROWS)
+        .map(|i| {
+            let (p, dx) = (g.pos[i], st.displacement(g.vel_m[i], g.ace[i], shift.map(|s| s[i])));
+            [p[0] - dx[0], p[1] - dx[1], p[2] - dx[2]]
+        })
+        .collect()
+}
+
+/// Updates the fluid group in place (n−1 memory in `vel_m`/`rho_m`, which hold the state at n
+/// afterwards); sets `motive`.
+pub fn fluid(g: &mut Group, dt: f64, euler: bool, gravity: [f64; 3], shift: Option<&[[f32; 4]]>, lim: &Limits, d3: bool) {
+    let st = Step::new(dt, euler, gravity, d3);
+    g.rows(ROWS).into_par_iter().for_each(|mut g| for i in 0..g.len() {
+        let v = g.vel[i];
+        let (pos, vel, rho, dx) = st.advance(g.pos[i], v, g.rho[i], g.vel_m[i], g.rho_m[i], g.ace[i], g.ar[i], shift.map(|s| s[g.start + i]));
         g.vel_m[i] = v;
         g.rho_m[i] = g.rho[i];
-        let p0 = g.pos[i];
-        // Only for a step that fails its checks (`Solver::undo`): the position it started
-        // from. (Writing the new position to `pos_m` and swapping the buffers would save a
-        // store, but changes which buffers the sorts' scratch rotates through, and with it
-        // the allocation figure the Parts record.)
-        g.pos_m[i] = p0;
-        g.commit(i, [p0[0] + dx[0], p0[1] + dx[1], p0[2] + dx[2]], vnew, rnew, dx, lim);
+        g.commit(i, pos, vel, rho, dx, lim);
     });
 }
 

@@ -119,7 +119,7 @@ fn write_run(data: &Path, ny: usize) {
                 add((NB + NW) * ny, n, c, x, z, v);
             }
         }
-        write_part(data.join(format!("Part_{k:04}.bi4")), &p, false).unwrap();
+        write_part(data.join(format!("Part_{k:04}.bi4")), p, false).unwrap();
     }
 }
 
