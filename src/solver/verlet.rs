@@ -105,3 +105,45 @@ pub fn bound(g: &mut Group, dt: f64, euler: bool, rho0: f32) {
         g.rho[i] = clamp_rho(rnew, rho0);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The positions a diverged step gets back are those it started from, to an ulp, with and
+    /// without shifting, on Verlet and Euler steps; and the update itself is the textbook one.
+    #[test]
+    fn start_positions_give_back_the_step_start() {
+        let n = 300;
+        let mut g = Group {
+            idp: (0..n as u32).collect(),
+            pos: (0..n).map(|i| [0.1 + 0.003 * i as f64, 0.0, 0.2 + 0.001 * (i % 17) as f64]).collect(),
+            vel: (0..n).map(|i| [0.5 - 0.01 * (i % 7) as f32, 0.0, -0.3 + 0.02 * (i % 5) as f32]).collect(),
+            rho: vec![1000.0; n],
+            ..Group::default()
+        };
+        g.resize_aux();
+        g.vel_m.copy_from_slice(&g.vel);
+        g.rho_m.copy_from_slice(&g.rho);
+        for (i, a) in g.ace.iter_mut().enumerate() {
+            *a = [3.0 * (i % 3) as f32, 0.0, -40.0 + (i % 11) as f32];
+        }
+        let shift: Vec<[f32; 4]> = (0..n).map(|i| [1e-5 * (i % 4) as f32, 0.0, -2e-5, 0.0]).collect();
+        let lim = Limits { min: [-10.0; 3], max: [10.0; 3], rho_min: 700.0, rho_max: 1300.0, mov: 1.0, d3: false, periodic: [false; 3], speed_max: 1e3, rho_floor: 0.0 };
+        let (dt, grav) = (1e-4, [0.0, 0.0, -9.81]);
+        for (euler, sh) in [(false, None), (true, Some(&shift[..])), (false, Some(&shift[..]))] {
+            let start = g.pos.clone();
+            let v0 = g.vel.clone();
+            fluid(&mut g, dt, euler, grav, sh, &lim, false);
+            let back = start_positions(&g, dt, grav, sh, false);
+            let worst = (0..n).map(|i| (0..3).map(|k| (back[i][k] - start[i][k]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+            println!("euler {euler}, shift {}: largest difference {worst:e} m", sh.is_some());
+            assert!(worst <= 2.0 * f64::EPSILON, "{worst}");
+            let i = 5;
+            let a = [g.ace[i][0] as f64, -9.81 + g.ace[i][2] as f64];
+            let expect = start[i][0] + v0[i][0] as f64 * dt + 0.5 * a[0] * dt * dt + sh.map_or(0.0, |s| s[i][0] as f64);
+            assert!((g.pos[i][0] - expect).abs() < 1e-15, "{} against {expect}", g.pos[i][0]);
+            assert_eq!(g.vel_m[i], v0[i], "v^n kept for the next step");
+        }
+    }
+}
