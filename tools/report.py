@@ -400,7 +400,7 @@ def scaling(out, codes, args):
     lines = ["code;dp;particles;steps;us_per_particle_step;peak_mib;bytes_per_particle"]
     series = {code: [] for code in codes}
     mem = {code: [] for code in codes}
-    for dp in [0.03, 0.02, 0.0125, 0.009, 0.0078]:
+    for dp in [0.03, 0.02, 0.0125, 0.009, 0.0078, 0.0048]:
         gc = gencase(c, dp, base, args)
         for code in codes:
             r = solve("scaling", code, c, gc, dp, base, args)
