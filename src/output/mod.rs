@@ -219,6 +219,5 @@ impl RunOutput {
 
 /// The rheology arrays of a multiphase run's Part file.
 fn nn_arrays(nn: NnSnapshot) -> Vec<bi4::Array> {
-    let [a, b, c] = crate::io::partdata::RHEOLOGY_ARRAYS;
-    [(a, nn.visc_eff), (b, nn.shear_rate), (c, nn.stress)].into_iter().map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v))).collect()
+    nn.into_columns().into_iter().map(|(n, v)| bi4::Array::new(n, bi4::ArrayData::Float(v))).collect()
 }

@@ -809,16 +809,19 @@ impl Solver {
         f64::from(self.limits.speed_max)
     }
 
+    /// Whether the test hook's NaN goes into this step's update ([`Solver::inject_nan`]).
+    fn nan_hook_due(&self) -> bool {
+        self.inject_nan.is_some_and(|(step, _)| step == self.nstep + 1)
+    }
+
     /// After a fluid update: a particle the update left diverged (`Limits::motive`'s markers)
     /// stops the run. The per-step cost is one pass over the motive bytes.
     fn check_update(&mut self, undo: Undo, dt: f64, eval: &DtEval) -> Result<()> {
-        if let Some((step, idp)) = self.inject_nan {
-            if step == self.nstep + 1 {
-                self.inject_nan = None;
-                if let Some(i) = self.fluid.idp.iter().position(|&x| x == idp) {
-                    self.fluid.vel[i][0] = f32::NAN;
-                    self.fluid.motive[i] = NOT_FINITE;
-                }
+        if self.nan_hook_due() {
+            let idp = self.inject_nan.take().map_or(u32::MAX, |h| h.1);
+            if let Some(i) = self.fluid.idp.iter().position(|&x| x == idp) {
+                self.fluid.vel[i][0] = f32::NAN;
+                self.fluid.motive[i] = NOT_FINITE;
             }
         }
         if self.fluid.motive.iter().fold(0u8, |a, &m| a.max(m)) < DIVERGED {
@@ -967,8 +970,7 @@ impl Solver {
                 let sh = std::mem::take(&mut self.fluid.shift);
                 let shift = shifted.then_some(&sh[..]);
                 verlet::fluid(&mut self.fluid, dt, euler, g, shift, &self.limits, d3);
-                let hook = self.inject_nan.is_some_and(|(step, _)| step == self.nstep + 1);
-                if hook || self.fluid.motive.iter().any(|&m| m >= DIVERGED) {
+                if self.nan_hook_due() || self.fluid.motive.iter().any(|&m| m >= DIVERGED) {
                     self.fluid.pos_m = verlet::start_positions(&self.fluid, dt, g, shift, d3);
                 }
                 self.fluid.shift = sh;
@@ -1144,6 +1146,11 @@ impl NnSnapshot {
     pub fn columns(&self) -> [(&'static str, &[f32]); 3] {
         let [a, b, c] = crate::io::partdata::RHEOLOGY_ARRAYS;
         [(a, &self.visc_eff), (b, &self.shear_rate), (c, &self.stress)]
+    }
+    /// [`NnSnapshot::columns`], taking the arrays (a Part file's item owns them).
+    pub fn into_columns(self) -> [(&'static str, Vec<f32>); 3] {
+        let [a, b, c] = crate::io::partdata::RHEOLOGY_ARRAYS;
+        [(a, self.visc_eff), (b, self.shear_rate), (c, self.stress)]
     }
 }
 
