@@ -167,18 +167,30 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
     log.line(format!("OutputDataDir=\"{}\"", opt.outdir.join(&opt.dirdataout).display()));
     let first_part = opt_restart.as_ref().map_or(0, |r| r.begin.first);
     let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, &particles.blocks, first_part)?;
-    let mut solver = match &opt_restart {
+    let restarted = opt_restart.is_some();
+    let mut solver = match opt_restart {
         None => Solver::new(scene, &particles)?,
         Some(r) => {
             log.line(format!("PartBegin={}", r.begin.part));
             log.line(format!("PartBeginDir=\"{}\"", r.begin.dir.display()));
             log.line(format!("PartBeginFirst={}", r.begin.first));
             log.line(format!("Restarting from {} at t = {} s", r.file.display(), g(r.time, 9)));
-            Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?
+            let mut s = Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?;
+            match r.state {
+                Some(st) => {
+                    s.restore(st).with_context(|| format!("the solver state beside {}", r.file.display()))?;
+                    log.line(format!("  with the solver state {} (continues bit for bit)", crate::restart::state_file::beside(&r.file).display()));
+                }
+                None if r.begin.first != 0 => warn(&mut log, &mut warnings, format!(
+                    "no solver state beside {}: the run goes on as DualSPHysics restarts (single-precision positions{}), close to the unbroken run but not bit for bit",
+                    r.file.display(),
+                    if matches!(s.scene.step, crate::scene::StepAlgorithm::Verlet { .. }) { ", the Verlet memory from the Part" } else { "" }
+                )),
+                None => {}
+            }
+            s
         }
     };
-    let restarted = opt_restart.is_some();
-    drop(opt_restart);
     let np_case = particles.len() as u64;
     let blocks = std::mem::take(&mut particles.blocks);
     drop(particles);
@@ -293,6 +305,7 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             cpualloc: solver.memory_bytes() as i64,
             symplectic_dt_pre: (sc.step == crate::scene::StepAlgorithm::Symplectic).then_some(solver.dt_pre),
         };
+        out.save_state(cpart, || solver.state())?;
         let snap = solver.snapshot();
         out.save_part(&solver.scene, &blocks, cpart, solver.time, solver.nstep, snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))?;
         let row = PartRow {

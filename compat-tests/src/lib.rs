@@ -22,6 +22,22 @@ pub fn shared_or_skip(sub: &str) -> Option<PathBuf> {
     }
 }
 
+/// The workspace's release rsph binary (`$CARGO_TARGET_DIR/release/rsph`, else
+/// `target/release/rsph`), for tests that drive it as a child process; None (with a message)
+/// when it is absent. This crate links rsph as a library, so `CARGO_BIN_EXE_rsph` is not set;
+/// `cargo test --workspace --release` builds the binary.
+pub fn rsph_binary_or_skip() -> Option<PathBuf> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let bin = target.join("release").join(format!("rsph{}", std::env::consts::EXE_SUFFIX));
+    if bin.is_file() {
+        Some(bin)
+    } else {
+        eprintln!("skipping: {} is absent (cargo build --release builds it)", bin.display());
+        None
+    }
+}
+
 /// Runs the CLI exactly as a script would (DualSPHysics-style options) and returns its exit
 /// code; an error fails the test with its whole context.
 pub fn rsph_cli(args: &[&str]) -> i32 {

@@ -21,12 +21,7 @@ fn report_channel_point_has_the_analytic_error() {
         eprintln!("skipping: python3 is absent");
         return;
     }
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"));
-    let bin = target.join("release").join(format!("rsph{}", std::env::consts::EXE_SUFFIX));
-    if !bin.is_file() {
-        eprintln!("skipping: {} is absent (cargo build --release builds it)", bin.display());
-        return;
-    }
+    let Some(bin) = compat_tests::rsph_binary_or_skip() else { return };
     let out = std::env::temp_dir().join(format!("rsph-report-test-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let st = Command::new("python3")

@@ -101,49 +101,65 @@ fn part(dir: &Path, n: u32) -> PartData {
 
 /// The two-phase channel (Symplectic, periodic, HBP) to 0.2 s in one go, and again from its
 /// Part at 0.1 s in DualSPHysics' spelling: the restart writes the loaded state as its first
-/// PART, takes the same time steps (the Part carries SymplecticDtPre) and ends where the
-/// unbroken run ends, up to the single precision of the Part's positions.
+/// PART and, with the solver state rsph writes beside each Part, ends bit for bit where the
+/// unbroken run ends. Without that state (`-svstate:0`, or a DualSPHysics Part) it restarts as
+/// DualSPHysics does, says so in Run.out, and takes the same time steps (the Part carries
+/// SymplecticDtPre) to the same end up to the single precision of the Part's positions.
 #[test]
 fn restart_from_a_part_continues_the_run() {
-    let (full, rest) = (outdir("full"), outdir("rest"));
     let case = case();
     let case = case.to_str().expect("path");
     let common = ["-tmax:0.2", "-tout:0.1", "-ompthreads:2", "--quiet"];
-    rsph(&[&["run", case, full.to_str().unwrap()][..], &common].concat());
-    rsph(&[&["run", case, rest.to_str().unwrap(), "-partbegin:1", full.to_str().unwrap()][..], &common].concat());
-    let head = rsph::io::partdata::PartHead::read(rest.join("data/Part_Head.ibi4")).expect("head");
-    assert_eq!(head.first_part, 1, "Part_Head FirstPart");
-    assert!(!rest.join("data/Part_0000.bi4").exists(), "the restart wrote a Part 0");
-    let (a1, b1) = (part(&full, 1), part(&rest, 1));
-    assert_eq!((a1.time, &a1.pos, &a1.vel, &a1.rhop), (b1.time, &b1.pos, &b1.vel, &b1.rhop), "the restart's first PART is not the loaded state");
-    let (a, b) = (part(&full, 2), part(&rest, 2));
-    let vmax = a.vel.iter().map(|v| f64::from(v[0].hypot(v[2]))).fold(0.0, f64::max);
-    // `rsph compare`'s diff of the Parts both folders hold (1 and 2), matched by Idp. The Part
-    // stores f32 positions: 1e-3 dp (dp = 0.025) is far above their rounding and far below any
-    // difference in the physics; no particle may be unmatched.
-    let tols: Vec<(String, f64)> = [("pos", 2.5e-5), ("vel", 1e-4 * vmax), ("rhop", 1e-2), ("np", 0.0)].map(|(v, t)| (v.to_string(), t)).to_vec();
-    let rep = rsph::post::compare::compare(&full, &rest, &tols).expect("compare");
-    print!("{}", rep.text());
-    // RunPARTs.csv: Steps (since the previous PART) of PART 2.
-    let steps = |d: &Path| -> u64 {
-        let csv = std::fs::read_to_string(d.join("RunPARTs.csv")).expect("csv");
-        let row = csv.lines().find(|l| l.starts_with("2;")).expect("PART 2 row");
-        row.split(';').nth(2).and_then(|s| s.parse().ok()).expect("steps")
-    };
-    println!(
-        "restart at t = {:.6} s: Part_0002 at {:.9} / {:.9} s, steps {} / {} (peak speed {vmax:.4} m/s)",
-        a1.time,
-        a.time,
-        b.time,
-        steps(&full),
-        steps(&rest)
-    );
-    assert_eq!(steps(&full), steps(&rest), "the restart took other time steps");
-    assert!((a.time - b.time).abs() < 1e-9, "times {} and {}", a.time, b.time);
-    assert_eq!(rep.parts_compared, 2, "Parts 1 and 2 compared");
-    assert!(rep.ok(), "the restarted run went elsewhere");
-    let log = std::fs::read_to_string(rest.join("Run.out")).expect("Run.out");
-    assert!(log.contains("PartBegin=1") && log.contains("Restarting from"), "Run.out does not say it restarted");
+    for with_state in [true, false] {
+        let tag = if with_state { "" } else { "-nostate" };
+        let (full, rest) = (outdir(&format!("full{tag}")), outdir(&format!("rest{tag}")));
+        let svstate = if with_state { "-svstate:1" } else { "-svstate:0" };
+        rsph(&[&["run", case, full.to_str().unwrap(), svstate][..], &common].concat());
+        assert_eq!(full.join("data/Part_0001.rsph").exists(), with_state, "{svstate}: solver state beside Part 1");
+        rsph(&[&["run", case, rest.to_str().unwrap(), "-partbegin:1", full.to_str().unwrap()][..], &common].concat());
+        let head = rsph::io::partdata::PartHead::read(rest.join("data/Part_Head.ibi4")).expect("head");
+        assert_eq!(head.first_part, 1, "Part_Head FirstPart");
+        assert!(!rest.join("data/Part_0000.bi4").exists(), "the restart wrote a Part 0");
+        let (a1, b1) = (part(&full, 1), part(&rest, 1));
+        assert_eq!((a1.time, &a1.pos, &a1.vel, &a1.rhop), (b1.time, &b1.pos, &b1.vel, &b1.rhop), "the restart's first PART is not the loaded state");
+        let (a, b) = (part(&full, 2), part(&rest, 2));
+        let vmax = a.vel.iter().map(|v| f64::from(v[0].hypot(v[2]))).fold(0.0, f64::max);
+        // `rsph compare`'s diff of the Parts both folders hold (1 and 2), matched by Idp:
+        // nothing may differ with the state; without it, 1e-3 dp (dp = 0.025) is far above the
+        // rounding of the Part's f32 positions and far below any difference in the physics.
+        let tols: Vec<(String, f64)> = if with_state {
+            ["pos", "vel", "rhop", "np"].map(|v| (v.to_string(), 0.0)).to_vec()
+        } else {
+            [("pos", 2.5e-5), ("vel", 1e-4 * vmax), ("rhop", 1e-2), ("np", 0.0)].map(|(v, t)| (v.to_string(), t)).to_vec()
+        };
+        let rep = rsph::post::compare::compare(&full, &rest, &tols).expect("compare");
+        print!("{}", rep.text());
+        // RunPARTs.csv: Steps (since the previous PART) of PART 2.
+        let steps = |d: &Path| -> u64 {
+            let csv = std::fs::read_to_string(d.join("RunPARTs.csv")).expect("csv");
+            let row = csv.lines().find(|l| l.starts_with("2;")).expect("PART 2 row");
+            row.split(';').nth(2).and_then(|s| s.parse().ok()).expect("steps")
+        };
+        println!(
+            "{svstate}: restart at t = {:.6} s: Part_0002 at {:.9} / {:.9} s, steps {} / {} (peak speed {vmax:.4} m/s)",
+            a1.time,
+            a.time,
+            b.time,
+            steps(&full),
+            steps(&rest)
+        );
+        assert_eq!(steps(&full), steps(&rest), "the restart took other time steps");
+        if with_state {
+            assert_eq!(a.time.to_bits(), b.time.to_bits(), "times {} and {}", a.time, b.time);
+        } else {
+            assert!((a.time - b.time).abs() < 1e-9, "times {} and {}", a.time, b.time);
+        }
+        assert_eq!(rep.parts_compared, 2, "Parts 1 and 2 compared");
+        assert!(rep.ok(), "the restarted run went elsewhere");
+        let log = std::fs::read_to_string(rest.join("Run.out")).expect("Run.out");
+        assert!(log.contains("PartBegin=1") && log.contains("Restarting from"), "Run.out does not say it restarted");
+        assert_eq!(log.contains("no solver state beside"), !with_state, "Run.out on the solver state");
+    }
 }
 
 /// A Part of another case, one that is not there, or a restart into the run's own folder is

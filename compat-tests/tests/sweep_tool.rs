@@ -17,18 +17,6 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// The release rsph binary of this workspace, or None (with a message).
-fn rsph_binary_or_skip() -> Option<PathBuf> {
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"));
-    let bin = target.join("release").join(format!("rsph{}", std::env::consts::EXE_SUFFIX));
-    if bin.is_file() {
-        Some(bin)
-    } else {
-        eprintln!("skipping: {} is absent (cargo build --release builds it)", bin.display());
-        None
-    }
-}
-
 fn python3_or_skip() -> bool {
     match Command::new("python3").arg("--version").output() {
         Ok(o) if o.status.success() => true,
@@ -44,7 +32,7 @@ fn sweep_self_test_on_lituya2d_dp32() {
     if !python3_or_skip() {
         return;
     }
-    let Some(bin) = rsph_binary_or_skip() else { return };
+    let Some(bin) = compat_tests::rsph_binary_or_skip() else { return };
     let modified = std::fs::metadata(&bin).and_then(|m| m.modified()).ok();
     println!("rsph binary: {} (modified {modified:?})", bin.display());
     let out = std::env::temp_dir().join(format!("rsph-sweep-selftest-{}", std::process::id()));

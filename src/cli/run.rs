@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use anyhow::{anyhow, bail, Context, Result};
 
+use crate::output::StateFiles;
 use crate::runner::{self, RunOptions};
 use crate::scene::{HbpLaw, load_input_dp, KernelKind, Overrides, Scene, ShiftMode, StepAlgorithm, Viscosity};
 
@@ -77,6 +78,10 @@ pub struct Args {
     /// Output formats: a comma list of binx, info, vtk, csv, none (each may be +/- prefixed).
     #[arg(long)]
     pub sv: Option<String>,
+    /// Solver state beside the Parts (`data/Part_NNNN.rsph`), so a `-partbegin` restart
+    /// continues bit for bit: 1 beside every Part (default), 2 beside the newest only, 0 none.
+    #[arg(long, value_name = "0|1|2")]
+    pub svstate: Option<u8>,
     /// CSV field separator: 0 `;` (default), 1 `,` (`-csvsep:1`).
     #[arg(long, value_name = "0|1")]
     pub csvsep: Option<u8>,
@@ -197,6 +202,12 @@ impl Args {
             None | Some(0) => false,
             Some(1) => true,
             Some(v) => bail!("-csvsep:{v}: use 0 (;) or 1 (,)"),
+        };
+        opt.save.state = match self.svstate {
+            None | Some(1) => StateFiles::All,
+            Some(0) => StateFiles::None,
+            Some(2) => StateFiles::Last,
+            Some(v) => bail!("-svstate:{v}: use 0 (none), 1 (beside every Part) or 2 (beside the newest Part)"),
         };
         if self.mdbc.is_some() || self.mdbc_noslip.is_some() {
             bail!("unsupported: mDBC boundaries (-mdbc, -mdbc_noslip); rsph has DBC only");

@@ -1,6 +1,7 @@
 //! A run's output folder in DualSPHysics' layout (spec §4.1): `data/Part_NNNN.bi4`,
 //! `data/Part_Head.ibi4`, `data/PartInfo.ibi4`, `data/PartOut_000.obi4`, `Run.out`, `Run.csv`,
-//! `RunPARTs.csv` and, with `-sv:vtk`, `vtks/PartVtk_NNNN.vtk`. Every file is written
+//! `RunPARTs.csv`, beside each Part its solver state `data/Part_NNNN.rsph` (rsph's, for exact
+//! restarts) and, with `-sv:vtk`, `vtks/PartVtk_NNNN.vtk`. Every file is written
 //! atomically (temporary sibling + rename), so a reader never sees half a file; the
 //! appended-list files are rewritten whole each PART for the same reason.
 
@@ -19,8 +20,10 @@ use crate::io::bi4::{self, Item};
 use crate::io::partdata::{write_part, PartData, CODE_HEAD, CODE_INFO, CODE_OUT};
 use crate::io::vtk::{write_points, VtkArray, VtkData};
 use crate::particles::Blocks;
+use crate::restart::state_file;
 use crate::scene::Scene;
 use crate::solver::exclusion::OutParticle;
+use crate::solver::state::State;
 use crate::solver::{NnSnapshot, Snapshot};
 use parts::{PartStats, RunId};
 
@@ -33,11 +36,25 @@ pub struct SaveOptions {
     pub svres: bool,
     /// `-csvsep:1`: `,` between CSV fields instead of `;`.
     pub csv_comma: bool,
+    /// Which Parts get their solver state beside them (`Part_NNNN.rsph`, `-svstate`).
+    pub state: StateFiles,
+}
+
+/// `-svstate`: the solver state beside the Parts, for restarts that continue bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateFiles {
+    /// `-svstate:0`: none (a restart is then DualSPHysics').
+    None,
+    /// `-svstate:1`, the default: beside every Part, so a restart from any of them is exact.
+    All,
+    /// `-svstate:2`: beside the newest Part only (the previous one is removed once the new one
+    /// is on the disk): the disk of one state instead of one per Part.
+    Last,
 }
 
 impl Default for SaveOptions {
     fn default() -> Self {
-        SaveOptions { binx: true, vtk: false, csv: false, svres: true, csv_comma: false }
+        SaveOptions { binx: true, vtk: false, csv: false, svres: true, csv_comma: false, state: StateFiles::All }
     }
 }
 
@@ -51,6 +68,8 @@ pub struct RunOutput {
     out_root: Item,
     pub parts_csv: Vec<String>,
     pub files_written: Vec<String>,
+    /// The PART whose state file is the newest ([`StateFiles::Last`]).
+    last_state: Option<u32>,
 }
 
 impl RunOutput {
@@ -73,6 +92,7 @@ impl RunOutput {
             out_root,
             parts_csv: Vec::new(),
             files_written: Vec::new(),
+            last_state: None,
         };
         if save.binx {
             bi4::write_file(o.data.join("Part_Head.ibi4"), CODE_HEAD, &[head])?;
@@ -82,6 +102,22 @@ impl RunOutput {
 
     /// Writes one PART: the Part file, the PartInfo entry, the exclusions of this PART, the VTK.
     #[allow(clippy::too_many_arguments)]
+    /// Writes the solver state of PART `cpart` (before the Part itself, so a Part on the disk
+    /// always has its state beside it); with [`StateFiles::Last`] the previous one goes.
+    pub fn save_state(&mut self, cpart: u32, state: impl FnOnce() -> State) -> Result<()> {
+        if !self.save.binx || self.save.state == StateFiles::None {
+            return Ok(());
+        }
+        let path = |n: u32| state_file::beside(&self.data.join(format!("Part_{n:04}.bi4")));
+        state_file::write(&path(cpart), state())?;
+        if self.save.state == StateFiles::Last {
+            if let Some(prev) = self.last_state.replace(cpart).filter(|&p| p != cpart) {
+                let _ = std::fs::remove_file(path(prev));
+            }
+        }
+        Ok(())
+    }
+
     pub fn save_part(
         &mut self,
         scene: &Scene,

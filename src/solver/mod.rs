@@ -27,6 +27,7 @@ pub mod periodic;
 pub mod rheology;
 pub mod shifting;
 pub mod sps;
+pub mod state;
 pub mod symplectic;
 pub mod timestep;
 pub mod timetable;
@@ -707,16 +708,22 @@ impl Solver {
             inject_nan: None,
             start: divergence::Start::default(),
         };
-        sort_group(&s.search, &mut s.bound, &mut s.scratch, &mut Vec::new());
-        s.bound.resize_aux();
-        // Walls keep only their density's memory: their motion is imposed, so they have no
-        // position or velocity memory and no acceleration.
-        (s.bound.pos_m, s.bound.vel_m, s.bound.ace) = (Vec::new(), Vec::new(), Vec::new());
-        s.bound.hot = Hot::default();
-        build_hot(&s.search, &s.tait, &[], &mut s.bound, s.scene.kernel == KernelKind::Cubic, false);
+        s.settle_bound();
         s.divide()?;
         s.start = divergence::Start::of(&s.search, &s.fluid, &s.bound, s.scene.dp, (s.limits.rho_min, s.limits.rho_max));
         Ok(s)
+    }
+
+    /// Sorts the walls by cell and builds their hot copy, once: they are sorted again only when
+    /// they move.
+    fn settle_bound(&mut self) {
+        sort_group(&self.search, &mut self.bound, &mut self.scratch, &mut Vec::new());
+        self.bound.resize_aux();
+        // Walls keep only their density's memory: their motion is imposed, so they have no
+        // position or velocity memory and no acceleration.
+        (self.bound.pos_m, self.bound.vel_m, self.bound.ace) = (Vec::new(), Vec::new(), Vec::new());
+        self.bound.hot = Hot::default();
+        build_hot(&self.search, &self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic, false);
     }
 
     /// Number of particles simulated now.

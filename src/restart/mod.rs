@@ -4,6 +4,13 @@
 //! ones not excluded before it. The run's PARTs are numbered from FIRST (default BEGIN, so the
 //! first one rewrites the loaded state) and its time starts at the Part's, unless FIRST is 0:
 //! then the Part is a new initial state at t = 0, as in DualSPHysics.
+//!
+//! From rsph's own Parts the run continues bit for bit: the solver state beside the Part
+//! (`Part_NNNN.rsph`, [`state_file`]) gives what the Part lacks. Without it (a DualSPHysics
+//! run, or `-svstate:0`) the restart is DualSPHysics': single-precision positions, and the
+//! Verlet scheme's memory taken from the Part's velocities and densities.
+
+pub mod state_file;
 
 use std::path::{Path, PathBuf};
 
@@ -12,6 +19,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use crate::io::bi4::Value;
 use crate::io::partdata::{PartData, PartHead};
 use crate::particles::ParticleSet;
+use crate::solver::state::State;
 
 /// What `-partbegin` asked for.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,6 +41,8 @@ pub struct Restart {
     pub time: f64,
     /// `SymplecticDtPre` of the Part: the dt its run would have taken next.
     pub symplectic_dt_pre: Option<f64>,
+    /// The solver state written beside the Part, when there is one (and FIRST is not 0).
+    pub state: Option<State>,
 }
 
 impl PartBegin {
@@ -63,7 +73,17 @@ impl PartBegin {
             Value::Double(d) if *d > 0.0 => Some(*d),
             _ => None,
         });
-        Ok(Restart { begin: self.clone(), file, particles, time: if self.first == 0 { 0.0 } else { part.time }, symplectic_dt_pre })
+        let state_path = state_file::beside(&file);
+        let state = if self.first != 0 && state_path.exists() {
+            let st = state_file::read(&state_path).context("the solver state beside the PART to restart from (delete it to restart as DualSPHysics does)")?;
+            if st.time.to_bits() != part.time.to_bits() {
+                bail!("{} is at t = {} s, {} at t = {} s: the state belongs to another run (delete it to restart as DualSPHysics does)", state_path.display(), st.time, file.display(), part.time);
+            }
+            Some(st)
+        } else {
+            None
+        };
+        Ok(Restart { begin: self.clone(), file, particles, time: if self.first == 0 { 0.0 } else { part.time }, symplectic_dt_pre, state })
     }
 }
 
