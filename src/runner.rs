@@ -429,14 +429,22 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
                 cpart += 1;
                 let ts = Instant::now();
                 let sim = sim_start.elapsed().as_secs_f64();
-                save(&solver, &mut out, cpart, &acc, sim)?;
+                let saved = (|| -> Result<()> {
+                    save(&solver, &mut out, cpart, &acc, sim)?;
+                    if let Some(gs) = gauges.as_mut() {
+                        gs.save_part(cpart)?;
+                    }
+                    if let Some(r) = dtrec.as_mut() {
+                        r.save_part()?;
+                    }
+                    Ok(())
+                })();
+                if let Err(e) = saved {
+                    // A full disk or a folder gone read-only: stop, and say where to go on from.
+                    failure = Some(e.context(format!("saving PART {cpart} at t = {:.6} s; {}", solver.time, restart_hint(&out.data, first_part, cpart))));
+                    break;
+                }
                 solver.dt_error = f64::MIN;
-                if let Some(gs) = gauges.as_mut() {
-                    gs.save_part(cpart)?;
-                }
-                if let Some(r) = dtrec.as_mut() {
-                    r.save_part()?;
-                }
                 timer_save += ts.elapsed().as_secs_f64();
                 let pr = acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0);
                 let tps = if solver.time > t_begin { sim / (solver.time - t_begin) } else { 0.0 };
@@ -487,7 +495,10 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
                 d.written = Some(format!("last good state written: {} ({state}){partout}", data.join(format!("Part_{cpart:04}.bi4")).display()));
                 log.line(format!("  Part_{cpart:04}: last good state before the divergence ({state})"));
             }
-            out.write_text("Run.out", &log.text())?;
+            if let Err(e) = out.write_text("Run.out", &log.text()) {
+                failure = Some(e.context(format!("after PART {cpart} at t = {:.6} s; {}", solver.time, restart_hint(&out.data, first_part, cpart))));
+                break;
+            }
             tnext = sc.next_output_time(solver.time);
             acc.reset();
             if stopped_by.is_none() && diverged.is_none() {
@@ -519,11 +530,13 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
         eprintln!();
     }
     let sim_wall = sim_start.elapsed().as_secs_f64();
+    // After a failure the closing writes are attempts: the failure is what the user must see.
+    let mut closing: Vec<anyhow::Error> = Vec::new();
     if let Some(gs) = gauges.as_mut() {
-        gs.flush()?;
+        closing.extend(gs.flush().err());
     }
     if let Some(r) = dtrec.as_mut() {
-        r.save_part()?;
+        closing.extend(r.save_part().err());
     }
     let total_wall = t_start.elapsed().as_secs_f64();
     let tot = solver.totals;
@@ -590,8 +603,8 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
     }
     log.line(" ".to_string());
     log.line(format!("Finished execution (code={}).", if aborted { 1 } else { 0 }));
-    out.write_text("Run.out", &log.text())?;
-    out.write_parts_csv(true)?;
+    closing.extend(out.write_text("Run.out", &log.text()).err());
+    closing.extend(out.write_parts_csv(true).err());
     if opt.save.svres {
         let gpips = opt.svpips.then(|| tot.real as f64 / sim_wall.max(1e-12) / 1e9);
         let row = RunRow {
@@ -619,10 +632,17 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             out_mov: out_by[3],
             timers: [t.cells, t.pre_forces, t.forces, t.compute_step, timer_save],
         };
-        out.write_csv("Run.csv", &row.csv())?;
+        closing.extend(out.write_csv("Run.csv", &row.csv()).err());
     }
     if let Some(e) = failure {
-        return Err(e.context(format!("the run stopped; the log is {}", opt.outdir.join("Run.out").display())));
+        let log = match closing.first() {
+            None => format!("the log is {}", opt.outdir.join("Run.out").display()),
+            Some(c) => format!("the closing files could not be written either ({c:#})"),
+        };
+        return Err(e.context(format!("the run stopped; {log}")));
+    }
+    if let Some(e) = closing.into_iter().next() {
+        return Err(e);
     }
     if let Some(d) = diverged {
         return Err(anyhow::Error::new(d).context(format!("the run diverged and was stopped; the log is {}", opt.outdir.join("Run.out").display())));
@@ -641,6 +661,15 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
         stopped_by,
         out_by: [out_by[1], out_by[2], out_by[3]],
     })
+}
+
+/// Where a run that failed while saving PART `cpart` can go on from: the newest Part of this
+/// run on the disk (each is whole or absent: written atomically).
+fn restart_hint(data: &std::path::Path, first_part: u32, cpart: u32) -> String {
+    match (first_part..=cpart).rev().map(|n| (n, data.join(format!("Part_{n:04}.bi4")))).find(|(_, p)| p.exists()) {
+        Some((n, p)) => format!("the newest whole Part is {}: go on with -partbegin:{n} {}", p.display(), data.display()),
+        None => "no Part of this run is on the disk".to_string(),
+    }
 }
 
 /// A warning as DualSPHysics prints it (`*** WARNING: ...`), kept for the list at the end.

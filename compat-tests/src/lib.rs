@@ -172,3 +172,40 @@ pub fn speed_stats(pd: &rsph::io::partdata::PartData, nbound: u32) -> (f64, f64,
     let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
     (v[0], v[v.len() / 100], rms)
 }
+
+/// Part numbers of the run folder `dir` (`dir/data/Part_NNNN.bi4`), sorted.
+pub fn part_numbers(dir: &Path) -> Vec<u32> {
+    let mut v: Vec<u32> = std::fs::read_dir(dir.join("data"))
+        .map(|r| r.filter_map(|e| e.ok()).filter_map(|e| e.file_name().to_str()?.strip_prefix("Part_")?.strip_suffix(".bi4")?.parse().ok()).collect())
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+/// What a run that was killed or failed must leave: every Part and the solver state beside it
+/// read back, and every CSV holds whole lines (the rows before its first blank line have the
+/// header's number of fields, and the file ends with a newline).
+pub fn assert_run_folder_whole(dir: &Path) {
+    for n in part_numbers(dir) {
+        let p = dir.join(format!("data/Part_{n:04}.bi4"));
+        rsph::io::partdata::PartData::read(&p).unwrap_or_else(|e| panic!("{}: {e:#}", p.display()));
+        let s = rsph::restart::state_file::beside(&p);
+        assert!(s.exists(), "{} has no solver state beside it", p.display());
+        rsph::restart::state_file::read(&s).unwrap_or_else(|e| panic!("{}: {e:#}", s.display()));
+    }
+    for e in std::fs::read_dir(dir).expect("run folder").filter_map(|e| e.ok()) {
+        let p = e.path();
+        if p.extension().is_some_and(|x| x == "csv") {
+            let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            if text.is_empty() {
+                continue;
+            }
+            assert!(text.ends_with('\n'), "{} ends inside a line", p.display());
+            let mut rows = text.lines().take_while(|l| !l.trim().is_empty());
+            let fields = rows.next().map_or(0, |h| h.split(';').count());
+            for (i, r) in rows.enumerate() {
+                assert_eq!(r.split(';').count(), fields, "{} row {}: {r:?} is not a whole row", p.display(), i + 2);
+            }
+        }
+    }
+}

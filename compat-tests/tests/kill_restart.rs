@@ -31,44 +31,8 @@ fn spawn(bin: &Path, args: &[String]) -> std::process::Child {
     Command::new(bin).args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().expect("spawning rsph")
 }
 
-/// Part numbers of `dir/data`, sorted.
-fn parts(dir: &Path) -> Vec<u32> {
-    let mut v: Vec<u32> = std::fs::read_dir(dir.join("data"))
-        .map(|r| r.filter_map(|e| e.ok()).filter_map(|e| e.file_name().to_str()?.strip_prefix("Part_")?.strip_suffix(".bi4")?.parse().ok()).collect())
-        .unwrap_or_default();
-    v.sort();
-    v
-}
-
 fn part_file(dir: &Path, n: u32) -> PathBuf {
     dir.join(format!("data/Part_{n:04}.bi4"))
-}
-
-/// Every Part and state file reads back, and every CSV holds whole lines: the rows before its
-/// first blank line have the header's number of fields and the file ends with a newline.
-fn check_folder_reads_back(dir: &Path) {
-    for n in parts(dir) {
-        let p = part_file(dir, n);
-        PartData::read(&p).unwrap_or_else(|e| panic!("{} after a kill: {e:#}", p.display()));
-        let s = state_file::beside(&p);
-        assert!(s.exists(), "{} has no solver state beside it", p.display());
-        state_file::read(&s).unwrap_or_else(|e| panic!("{} after a kill: {e:#}", s.display()));
-    }
-    for e in std::fs::read_dir(dir).expect("folder").filter_map(|e| e.ok()) {
-        let p = e.path();
-        if p.extension().is_some_and(|x| x == "csv") {
-            let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-            if text.is_empty() {
-                continue;
-            }
-            assert!(text.ends_with('\n'), "{} ends inside a line after a kill", p.display());
-            let mut rows = text.lines().take_while(|l| !l.trim().is_empty());
-            let fields = rows.next().map_or(0, |h| h.split(';').count());
-            for (i, r) in rows.enumerate() {
-                assert_eq!(r.split(';').count(), fields, "{} row {}: {r:?} is not a whole row", p.display(), i + 2);
-            }
-        }
-    }
 }
 
 /// RunPARTs.csv: Steps (since the previous PART) by PART.
@@ -99,7 +63,7 @@ fn killed_ten_times_and_restarted_it_ends_as_the_unbroken_run() {
     let st = spawn(&bin, &run_args(&full)).wait().expect("unbroken run");
     assert!(st.success(), "the unbroken run failed: {st}");
     let wall = t0.elapsed().as_secs_f64();
-    let full_parts = parts(&full);
+    let full_parts = compat_tests::part_numbers(&full);
     let last_part = *full_parts.last().expect("Parts of the unbroken run");
 
     let seed = std::env::var("RSPH_KILL_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or_else(|| {
@@ -130,15 +94,15 @@ fn killed_ten_times_and_restarted_it_ends_as_the_unbroken_run() {
                     child.kill().expect("SIGKILL");
                     child.wait().expect("reaping the killed run");
                     kills += 1;
-                    println!("kill {kills}: {} after {delay:.2} s: Parts {:?}", dir.display(), parts(&dir));
+                    println!("kill {kills}: {} after {delay:.2} s: Parts {:?}", dir.display(), compat_tests::part_numbers(&dir));
                     None
                 }
             }
         } else {
             Some(child.wait().expect("last run"))
         };
-        check_folder_reads_back(&dir);
-        if let Some(n) = parts(&dir).last() {
+        compat_tests::assert_run_folder_whole(&dir);
+        if let Some(n) = compat_tests::part_numbers(&dir).last() {
             from = Some((dir.clone(), *n));
         }
         folders.push((dir, fresh));
@@ -156,7 +120,7 @@ fn killed_ten_times_and_restarted_it_ends_as_the_unbroken_run() {
     let mut compared = 0;
     for (dir, fresh) in &folders {
         let steps = steps_by_part(dir);
-        for (i, p) in parts(dir).into_iter().enumerate() {
+        for (i, p) in compat_tests::part_numbers(dir).into_iter().enumerate() {
             let (a, b) = (PartData::read(part_file(&full, p)).expect("Part"), PartData::read(part_file(dir, p)).expect("Part"));
             let what = format!("{} Part {p}", dir.display());
             assert_eq!(a.time.to_bits(), b.time.to_bits(), "{what}: time {} against {}", b.time, a.time);

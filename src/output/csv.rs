@@ -51,9 +51,14 @@ impl CsvAppender {
         }
         let mut f = if started { std::fs::OpenOptions::new().append(true).open(path) } else { std::fs::File::create(path) }
             .with_context(|| format!("opening {}", path.display()))?;
+        let before = f.metadata().map(|m| m.len()).unwrap_or(0);
         // One write of whole lines, flushed to the disk before the Part that follows it counts
-        // as written: after a kill or a power cut the file ends at a Part's last line.
-        f.write_all(with_separator(&text, comma).as_bytes()).and_then(|_| f.sync_data()).with_context(|| format!("writing {}", path.display()))?;
+        // as written: after a kill or a power cut the file ends at a Part's last line. A write
+        // that fails part way (a full disk) is cut back to the lines before it.
+        if let Err(e) = f.write_all(with_separator(&text, comma).as_bytes()).and_then(|_| f.sync_data()) {
+            let _ = f.set_len(before).and_then(|_| f.sync_data());
+            return Err(e).with_context(|| format!("writing {}", path.display()));
+        }
         self.rows_written += self.rows.len() as u64;
         self.rows.clear();
         Ok(())
