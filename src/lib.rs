@@ -11,6 +11,7 @@ pub mod output;
 pub mod particles;
 pub mod plot;
 pub mod post;
+pub mod resources;
 pub mod restart;
 pub mod runner;
 pub mod scene;

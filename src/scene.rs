@@ -736,7 +736,16 @@ pub fn load_input(path: &Path) -> Result<Input> {
 /// [`load_input`] with GenCase's `-dp:` (see [`Case::load_dp`]); refused for a GenCase output,
 /// whose particles are already laid out.
 pub fn load_input_dp(path: &Path, dp: Option<f64>) -> Result<Input> {
-    let case = Case::load_dp(path, dp).map_err(|e| anyhow!("{e}"))?;
+    load_input_limited(path, dp, crate::resources::DEFAULT_MAX_PARTICLES)
+}
+
+/// [`load_input_dp`] refusing a case of more than `max_particles` (0: no limit), or one whose
+/// run would not fit the machine's memory ([`crate::resources`]), before its particles are
+/// allocated.
+pub fn load_input_limited(path: &Path, dp: Option<f64>, max_particles: u64) -> Result<Input> {
+    let mut case = Case::load_dp(path, dp).map_err(|e| anyhow!("{e}"))?;
+    let d3 = !case.geometry.as_ref().is_some_and(|g| g.data2d) && !case.constants.as_ref().is_some_and(|c| c.data2d);
+    let budget = crate::resources::Budget::run(max_particles, d3, !case.special.phases.is_empty());
     // A `_Def.xml` that also carries GenCase's <execution><particles> (a GenCase output saved
     // under the input's name, as some published cases are) is generated again when its .bi4
     // is not there, as GenCase would.
@@ -749,12 +758,16 @@ pub fn load_input_dp(path: &Path, dp: Option<f64>) -> Result<Input> {
             .constants
             .clone()
             .ok_or_else(|| anyhow!("{}: GenCase output without <execution><constants>", case.file.display()))?;
+        if let Some(def) = &case.particles {
+            budget.check_particles(def.np).map_err(|m| anyhow!("{}: {m}", case.file.display()))?;
+        }
         let pd = PartData::read(&bi4).context("reading the initial particles (the GenCase .bi4 beside the case .xml)")?;
         let particles = particles_from_partdata(&case, &pd)?;
         Ok(Input { case, constants, particles, gencase_log: Vec::new() })
     } else {
-        let g = crate::gencase::generate(&case).map_err(|e| anyhow!("{e}"))?;
+        let g = crate::gencase::generate_with(&case, &budget).map_err(|e| anyhow!("{e}"))?;
         let log = g.log;
+        case.warnings.extend(g.warnings);
         Ok(Input { case, constants: g.constants, particles: g.particles, gencase_log: log })
     }
 }

@@ -19,7 +19,13 @@ enum Outcome {
     Refused(String),
 }
 
-fn check(stem: &str, corpus: &Path, refdir: &Path) -> Outcome {
+/// The silent-emptiness warnings of rsph gencase (a draw or fill that makes nothing, an mk
+/// drawn over entirely) on a case the real GenCase generated: each is a false alarm.
+fn false_alarms(stem: &str, g: &rsph::gencase::Generated) -> Vec<String> {
+    g.warnings.iter().map(|w| format!("{stem}: {w}")).collect()
+}
+
+fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> Outcome {
     let case = load_corpus_case(corpus, stem);
     let case = match case {
         Ok(c) => c,
@@ -35,6 +41,7 @@ fn check(stem: &str, corpus: &Path, refdir: &Path) -> Outcome {
     }) else {
         return Outcome::Differs("no GenCase xml".into());
     };
+    alarms.extend(false_alarms(stem, &g));
     let want = match gencase_blocks(&xml) {
         Ok(b) => b,
         Err(e) => return Outcome::Differs(format!("cannot read GenCase xml: {e}")),
@@ -79,7 +86,7 @@ fn check(stem: &str, corpus: &Path, refdir: &Path) -> Outcome {
 fn gencase_matches_real_gencase_on_corpus() {
     let (Some(gc), Some(corpus)) = (shared_or_skip("refdata/gencase-corpus"), shared_or_skip("xml-corpus")) else { return };
     let summary = std::fs::read_to_string(gc.join("SUMMARY.tsv")).expect("SUMMARY.tsv");
-    let (mut ok, mut differs, mut refused) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut ok, mut differs, mut refused, mut alarms) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for line in summary.lines().skip(1) {
         let cols: Vec<&str> = line.split('\t').collect();
         if cols.len() < 2 || !cols[1].starts_with("ok") {
@@ -87,7 +94,7 @@ fn gencase_matches_real_gencase_on_corpus() {
         }
         let stem = cols[0].trim_end_matches("_Def.xml");
         let t = std::time::Instant::now();
-        match check(stem, &corpus, &gc.join(stem)) {
+        match check(stem, &corpus, &gc.join(stem), &mut alarms) {
             Outcome::Match => ok.push(stem.to_string()),
             Outcome::Differs(w) => differs.push(format!("{stem}: {w}")),
             Outcome::Refused(w) => refused.push(format!("{stem}: {w}")),
@@ -103,7 +110,9 @@ fn gencase_matches_real_gencase_on_corpus() {
     for r in &refused {
         println!("REFUSED  {r}");
     }
+    println!("silent-emptiness warnings on the {total} cases GenCase generated: {}", alarms.len());
     assert!(ok.len() >= MIN_MATCHING, "only {} cases match (floor {MIN_MATCHING})", ok.len());
+    assert!(alarms.is_empty(), "warnings on cases the real GenCase generates particles for:\n{}", alarms.join("\n"));
 }
 
 /// The lattice size GenCase prints ("Domain points: A x B x C") for every corpus case it

@@ -10,7 +10,7 @@ use anyhow::{anyhow, bail, Context, Result};
 
 use crate::output::StateFiles;
 use crate::runner::{self, RunOptions};
-use crate::scene::{HbpLaw, load_input_dp, KernelKind, Overrides, Scene, ShiftMode, StepAlgorithm, Viscosity};
+use crate::scene::{HbpLaw, load_input_limited, KernelKind, Overrides, Scene, ShiftMode, StepAlgorithm, Viscosity};
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
@@ -78,6 +78,10 @@ pub struct Args {
     /// Output formats: a comma list of binx, info, vtk, csv, none (each may be +/- prefixed).
     #[arg(long)]
     pub sv: Option<String>,
+    /// Refuse a case of more particles than this (0: no limit), rsph's guard against a
+    /// mistyped dp; the memory the machine has available is checked too.
+    #[arg(long, default_value_t = crate::resources::DEFAULT_MAX_PARTICLES)]
+    pub maxparticles: u64,
     /// Solver state beside the Parts (`data/Part_NNNN.rsph`), so a `-partbegin` restart
     /// continues bit for bit: 1 beside every Part (default), 2 beside the newest only, 0 none.
     #[arg(long, value_name = "0|1|2")]
@@ -262,7 +266,7 @@ impl Args {
 pub fn run(a: Args) -> Result<i32> {
     let ov = a.overrides()?;
     let mut opt = a.options()?;
-    let input = load_input_dp(&a.case, a.dp)?;
+    let input = load_input_limited(&a.case, a.dp, a.maxparticles)?;
     if let (Some(spec), Some(dir)) = (&a.partbegin, &a.partbegindir) {
         let r = crate::restart::PartBegin::parse(spec, dir)?.load(&input.particles)?;
         // Nothing of the earlier run may be overwritten (its Run.out, PartInfo, gauge CSVs).

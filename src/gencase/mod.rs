@@ -20,8 +20,9 @@ pub mod vtkmesh;
 use std::time::Instant;
 
 use crate::case::commands::{CmdKind, DrawMode, MeshFormat, MkSel, Shape};
-use crate::case::{Case, CaseError, Constants, Loc, Stage};
+use crate::case::{Case, CaseError, Constants, Loc, Stage, Warning};
 use crate::particles::ParticleSet;
+use crate::resources::Budget;
 use lattice::{Canvas, Lattice};
 use transform::MatrixState;
 
@@ -37,6 +38,9 @@ pub struct Generated {
     pub log: Vec<String>,
     /// The `shapeout` files, written next to CASE.xml as `CASE_<name>`.
     pub shapes: Vec<shapes::ShapeFile>,
+    /// Commands that made nothing, mk blocks drawn and then drawn over entirely: what
+    /// GenCase passes over in silence and a user would want to know.
+    pub warnings: Vec<Warning>,
     pub seconds: f64,
 }
 
@@ -54,9 +58,27 @@ pub struct Painter {
     pub record_shapes: bool,
     pub shapes: shapes::ShapeRecord,
     pub log: Vec<String>,
+    pub warnings: Vec<Warning>,
+    /// The mks that a draw or fill painted, with where it was first done.
+    painted: Vec<(MkSel, Loc)>,
 }
 
 impl Painter {
+    fn warn(&mut self, at: &Loc, msg: String) {
+        self.warnings.push(Warning { at: at.clone(), msg });
+    }
+
+    /// A draw or fill of the current mk: painted, or a warning that it made nothing.
+    fn paint_new(&mut self, cells: &[usize], at: &Loc, nothing: impl FnOnce() -> String) {
+        if self.sel == MkSel::Void {
+        } else if cells.is_empty() {
+            self.warn(at, nothing());
+        } else if !self.painted.iter().any(|(m, _)| *m == self.sel) {
+            self.painted.push((self.sel, at.clone()));
+        }
+        self.paint(cells);
+    }
+
     fn paint(&mut self, cells: &[usize]) {
         let code = self.canvas.code(self.sel);
         for &c in cells {
@@ -96,8 +118,14 @@ pub fn rasterise(p: &Painter, shape: &Shape, at: &Loc) -> Result<Vec<usize>, Cas
     Ok(out)
 }
 
-/// Runs gencase on a case read from a `_Def.xml`.
+/// Runs gencase on a case read from a `_Def.xml`, within `rsph gencase`'s default budget.
 pub fn generate(case: &Case) -> Result<Generated, CaseError> {
+    generate_with(case, &Budget::gencase(crate::resources::DEFAULT_MAX_PARTICLES))
+}
+
+/// [`generate`], refusing a case whose lattice or particles would not fit `budget` before
+/// either is allocated.
+pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseError> {
     let t0 = Instant::now();
     let geo = case
         .geometry
@@ -107,16 +135,13 @@ pub fn generate(case: &Case) -> Result<Generated, CaseError> {
         return Err(u.to_error());
     }
     let lat = Lattice::new(geo.dp, geo.pointref, geo.pointmin, geo.pointmax, geo.data2d);
+    let too_big = |m: String| CaseError::Io(format!("{} (dp {}): {m}", case.file.display(), geo.dp));
+    // The lattice's mk codes (2 bytes a point) and a fill's visited marks (1 byte).
+    let drawing = format!("drawing on its lattice of {} x {} x {} points (check dp and <definition pointmin/pointmax>)", lat.n[0], lat.n[1], lat.n[2]);
+    budget.check_bytes((lat.len() as u64).saturating_mul(3), &drawing).map_err(too_big)?;
     const MAX_CELLS: usize = 2_000_000_000;
     if lat.len() > MAX_CELLS {
-        return Err(CaseError::Io(format!(
-            "{}: the lattice has {} cells ({} x {} x {}), more than rsph's limit of {MAX_CELLS}",
-            case.file.display(),
-            lat.len(),
-            lat.n[0],
-            lat.n[1],
-            lat.n[2]
-        )));
+        return Err(too_big(format!("{drawing}: {} points, more than rsph's limit of {MAX_CELLS}", lat.len())));
     }
     let mut p = Painter {
         canvas: Canvas::new(lat),
@@ -128,6 +153,8 @@ pub fn generate(case: &Case) -> Result<Generated, CaseError> {
         record_shapes: true,
         shapes: shapes::ShapeRecord::default(),
         log: Vec::new(),
+        warnings: Vec::new(),
+        painted: Vec::new(),
     };
     let mut shape_files = Vec::new();
     let l = &p.canvas.lat;
@@ -196,16 +223,22 @@ pub fn generate(case: &Case) -> Result<Generated, CaseError> {
                         p.canvas.cells[c] = code;
                     }
                     p.log.push(format!("free drawing: {} free particles", pts.len()));
+                    if pts.is_empty() && p.sel != MkSel::Void {
+                        p.warn(&cmd.at, "this shape in free drawing mode makes no particles".into());
+                    } else if !p.painted.iter().any(|(m, _)| *m == p.sel) {
+                        p.painted.push((p.sel, cmd.at.clone()));
+                    }
                     freedraw::add(&mut p.canvas, p.sel, &pts, &cmd.at)?;
                     continue;
                 }
                 let cells = rasterise(&p, shape, &cmd.at)?;
-                p.paint(&cells);
+                let dp = p.canvas.lat.dp;
+                p.paint_new(&cells, &cmd.at, || format!("this shape makes no particles: it lies outside the domain (<definition pointmin/pointmax>) or between the points of the dp = {dp} lattice"));
             }
             CmdKind::Fill { seed, modes, bounds } => {
                 let cells = fill::flood(&p.canvas, &p.mat, *seed, *modes, *bounds, box_full);
                 p.log.push(format!("fill from {seed}: {} cells", cells.len()));
-                p.paint(&cells);
+                p.paint_new(&cells, &cmd.at, || format!("this fill fills nothing: its seed point ({}, {}, {}) lies outside the domain or the fill's box, or on a point that the fill's modes do not fill", seed.x, seed.y, seed.z));
             }
             CmdKind::Redraw { only, bounds } => {
                 let cells = fill::redraw_cells(&mut p.canvas, *only, *bounds);
@@ -221,6 +254,78 @@ pub fn generate(case: &Case) -> Result<Generated, CaseError> {
             }
         }
     }
+    // Counted before the particles are allocated (lattice particles near free-drawn ones are
+    // dropped later, so this is an upper bound).
+    let c = &p.canvas;
+    let n = c.cells.iter().filter(|&&code| c.is_particle(code)).count() + c.free.len();
+    budget.check_particles(n as u64).map_err(too_big)?;
     let (particles, constants) = collect::collect(case, geo, &p.canvas)?;
-    Ok(Generated { particles, constants: constants.as_written(), exact: constants, lattice: p.canvas.lat, log: p.log, shapes: shape_files, seconds: t0.elapsed().as_secs_f64() })
+    for (sel, at) in &p.painted {
+        let (fluid, k) = match *sel {
+            MkSel::Fluid(k) => (true, k),
+            MkSel::Bound(k) => (false, k),
+            MkSel::Void => continue,
+        };
+        let kind_fluid = |b: &crate::particles::MkBlock| (b.kind == crate::particles::BlockKind::Fluid) == fluid;
+        if !particles.blocks.iter().any(|b| kind_fluid(b) && b.mktype == k && b.count > 0) {
+            let name = if fluid { "mkfluid" } else { "mkbound" };
+            p.warnings.push(Warning { at: at.clone(), msg: format!("{name} {k}, drawn here, has no particles in the end: later commands drew over all of it") });
+        }
+    }
+    Ok(Generated {
+        particles,
+        constants: constants.as_written(),
+        exact: constants,
+        lattice: p.canvas.lat,
+        log: p.log,
+        shapes: shape_files,
+        warnings: p.warnings,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::xml::Document;
+    use std::path::Path;
+
+    const DAMBREAK: &str = include_str!("../../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml");
+
+    fn generated(extra: &str) -> Generated {
+        let xml = DAMBREAK.replace("                </mainlist>", &format!("{extra}\n                </mainlist>"));
+        let case = Case::from_document(Document::parse(&xml, Path::new("t_Def.xml")).unwrap()).unwrap();
+        generate_with(&case, &Budget { max_particles: 0, bytes_per_particle: 0, available: None }).unwrap()
+    }
+
+    #[test]
+    fn commands_that_make_nothing_are_warned_with_their_place() {
+        assert!(generated("").warnings.is_empty(), "the dam break draws everything it asks for");
+        let g = generated(
+            r#"<setmkfluid mk="1" />
+               <drawbox><boxfill>solid</boxfill><point x="10" y="-1" z="0" /><size x="1" y="2" z="1" /></drawbox>
+               <fillbox x="10" y="0" z="0.5"><modefill>void</modefill><point x="9" y="-1" z="0" /><size x="2" y="2" z="1" /></fillbox>
+               <setmkbound mk="3" />
+               <drawbox><boxfill>solid</boxfill><point x="2" y="-1" z="1" /><size x="0.1" y="2" z="0.1" /></drawbox>
+               <setmkfluid mk="0" />
+               <drawbox><boxfill>solid</boxfill><point x="1.9" y="-1" z="0.9" /><size x="0.3" y="2" z="0.3" /></drawbox>"#,
+        );
+        let w: Vec<String> = g.warnings.iter().map(|w| w.to_string()).collect();
+        println!("{}", w.join("\n"));
+        assert_eq!(w.len(), 3, "{w:?}");
+        assert!(w[0].contains("t_Def.xml:") && w[0].contains("mainlist/drawbox[3]") && w[0].contains("makes no particles"), "{}", w[0]);
+        assert!(w[1].contains("mainlist/fillbox") && w[1].contains("fills nothing") && w[1].contains("(10, 0, 0.5)"), "{}", w[1]);
+        assert!(w[2].contains("mainlist/drawbox[4]") && w[2].contains("mkbound 3") && w[2].contains("no particles in the end"), "{}", w[2]);
+    }
+
+    #[test]
+    fn a_case_beyond_the_budget_is_refused_before_its_particles_exist() {
+        let case = Case::from_document(Document::parse(DAMBREAK, Path::new("t_Def.xml")).unwrap()).unwrap();
+        let few = Budget { max_particles: 1000, bytes_per_particle: 100, available: None };
+        let e = generate_with(&case, &few).err().expect("refused").to_string();
+        assert!(e.contains("t_Def.xml") && e.contains("-maxparticles:") && e.contains("more than -maxparticles (1000)"), "{e}");
+        let small_machine = Budget { max_particles: 0, bytes_per_particle: 100, available: Some(100_000) };
+        let e = generate_with(&case, &small_machine).err().expect("refused").to_string();
+        assert!(e.contains("lattice") && e.contains("available"), "{e}");
+    }
 }

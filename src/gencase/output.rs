@@ -212,6 +212,16 @@ pub fn write_vtk(path: &Path, ps: &ParticleSet, c: &Constants, keep: impl Fn(Blo
 }
 
 /// The readable log, GenCase-style sections with the numbers a user checks first.
+/// GenCase's "List of Points": one line per mk block with its count and ids.
+pub fn points_list(ps: &ParticleSet) -> Vec<String> {
+    let mut out = vec!["List of Points:".to_string()];
+    for b in &ps.blocks {
+        let last = (b.begin + b.count).saturating_sub(1);
+        out.push(format!("  {:<8} mk {:>4} (mk{} {:>3}): {:>10}  id:({}-{})", b.kind.xml_name(), b.mk, if b.kind == BlockKind::Fluid { "fluid" } else { "bound" }, b.mktype, b.count, b.begin, last));
+    }
+    out
+}
+
 pub fn log_text(case: &Case, g: &Generated) -> String {
     let c = &g.constants;
     let ps = &g.particles;
@@ -221,13 +231,12 @@ pub fn log_text(case: &Case, g: &Generated) -> String {
     for l in &g.log {
         let _ = writeln!(s, "  {l}");
     }
-    for w in &case.warnings {
+    for w in case.warnings.iter().chain(&g.warnings) {
         let _ = writeln!(s, "  {w}");
     }
-    let _ = writeln!(s, "\nList of Points:");
-    for b in &ps.blocks {
-        let last = (b.begin + b.count).saturating_sub(1);
-        let _ = writeln!(s, "  {:<8} mk {:>4} (mk{} {:>3}): {:>10}  id:({}-{})", b.kind.xml_name(), b.mk, if b.kind == BlockKind::Fluid { "fluid" } else { "bound" }, b.mktype, b.count, b.begin, last);
+    let _ = writeln!(s);
+    for l in points_list(ps) {
+        let _ = writeln!(s, "{l}");
     }
     let _ = writeln!(
         s,
