@@ -85,8 +85,9 @@ fn killed_ten_times_and_restarted_it_ends_as_the_unbroken_run() {
         }
         let mut child = spawn(&bin, &args);
         let finished = if kills < KILLS {
-            // Spread over about 8 % of the unbroken run each (start-up and Part writes included).
-            let delay = wall * (0.02 + 0.12 * rng.unit());
+            // About 5 % of the unbroken run each (start-up and Part writes included), so the
+            // ten kills come before the end even on a machine busier than during the unbroken run.
+            let delay = wall * (0.01 + 0.08 * rng.unit());
             std::thread::sleep(Duration::from_secs_f64(delay));
             match child.try_wait().expect("child") {
                 Some(st) => Some(st),
@@ -128,10 +129,10 @@ fn killed_ten_times_and_restarted_it_ends_as_the_unbroken_run() {
             assert!(a.idp == b.idp && a.pos == b.pos && a.vel == b.vel && a.rhop == b.rhop, "{what}: particles differ from the unbroken run's");
             let (sa, sb) = (state_file::read(&state_file::beside(&part_file(&full, p))).expect("state"), state_file::read(&state_file::beside(&part_file(dir, p))).expect("state"));
             assert!(sa == sb, "{what}: solver state differs from the unbroken run's");
-            // Steps since the previous PART (the first PART of a restart is the loaded state).
-            if i > 0 || *fresh {
-                let s = steps.iter().find(|r| r.0 == p).map(|r| r.1);
-                assert_eq!(s, full_steps.iter().find(|r| r.0 == p).map(|r| r.1), "{what}: steps since the previous PART");
+            // Steps since the previous PART (the first PART of a restart is the loaded state;
+            // a run killed between a Part and its RunPARTs.csv row has no row for it).
+            if let (true, Some(s)) = (i > 0 || *fresh, steps.iter().find(|r| r.0 == p)) {
+                assert_eq!(Some(s.1), full_steps.iter().find(|r| r.0 == p).map(|r| r.1), "{what}: steps since the previous PART");
             }
             compared += 1;
         }

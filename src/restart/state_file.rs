@@ -1,5 +1,6 @@
 //! `data/Part_NNNN.rsph`: the solver state beside each Part ([`crate::solver::state`]), so a
-//! run restarted from that Part continues bit for bit. The container is the `.bi4` one
+//! run restarted from that Part continues bit for bit. It completes its Part (velocities and
+//! densities are read from there) and is of no use without it. The container is the `.bi4` one
 //! (JBinaryData) under its own code; DualSPHysics and its tools look only at `.bi4` names and
 //! ignore it.
 
@@ -12,7 +13,7 @@ use crate::solver::state::{GroupState, State};
 
 const CODE: &str = "RsphSolverState";
 /// Raised when what the file holds changes meaning; older files are then refused by name.
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 /// The state file of `part` (a `Part_NNNN.bi4` path).
 pub fn beside(part: &Path) -> PathBuf {
@@ -25,8 +26,6 @@ fn group_item(name: &str, g: GroupState) -> Item {
     it.arrays = vec![
         Array::new("Idp", ArrayData::Uint(g.idp)),
         Array::new("Pos", ArrayData::Double3(g.pos)),
-        Array::new("Vel", ArrayData::Float3(g.vel)),
-        Array::new("Rho", ArrayData::Float(g.rho)),
         Array::new("VelM", ArrayData::Float3(g.vel_m)),
         Array::new("RhoM", ArrayData::Float(g.rho_m)),
         Array::new("Tau", ArrayData::Float(flat(g.tau))),
@@ -73,8 +72,6 @@ fn group_of(root: &Item, name: &str) -> Result<GroupState> {
             ArrayData::Double3(v) => v.clone(),
             _ => return Err(bad("Pos")),
         },
-        vel: f3("Vel")?,
-        rho: f1("Rho")?,
         vel_m: f3("VelM")?,
         rho_m: f1("RhoM")?,
         tau: tau.chunks_exact(6).map(|c| [c[0], c[1], c[2], c[3], c[4], c[5]]).collect(),
@@ -113,8 +110,6 @@ mod tests {
         let g = |k: u32| GroupState {
             idp: vec![k + 2, k, k + 1],
             pos: vec![[0.1, 0.2, 1.0 / 3.0]; 3],
-            vel: vec![[1.5, -2.0, 3.25]; 3],
-            rho: vec![1000.5, 999.0, 1001.25],
             vel_m: if k == 0 { vec![[0.5; 3]; 3] } else { Vec::new() },
             rho_m: if k == 0 { vec![998.0; 3] } else { Vec::new() },
             tau: if k == 0 { vec![[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]; 3] } else { Vec::new() },

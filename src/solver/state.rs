@@ -3,7 +3,8 @@
 //! without the Verlet scheme's previous velocities and densities or the step counters, so a
 //! restart from a Part alone takes other steps (issue 18). This is the rest: every particle
 //! array the next step reads, in the solver's own (cell-sorted) order, since the order of the
-//! pair sums is part of the result.
+//! pair sums is part of the result. Velocities and densities are not in it: the Part holds
+//! them exactly (single precision, as the solver does), so the state takes them from there.
 
 use anyhow::{bail, Result};
 
@@ -15,8 +16,6 @@ use super::{Group, Solver};
 pub struct GroupState {
     pub idp: Vec<u32>,
     pub pos: Vec<[f64; 3]>,
-    pub vel: Vec<[f32; 3]>,
-    pub rho: Vec<f32>,
     /// Verlet only (empty with Symplectic, whose memory is set at each step's start).
     pub vel_m: Vec<[f32; 3]>,
     pub rho_m: Vec<f32>,
@@ -41,8 +40,6 @@ impl GroupState {
         GroupState {
             idp: g.idp.clone(),
             pos: g.pos.clone(),
-            vel: g.vel.clone(),
-            rho: g.rho.clone(),
             vel_m: if verlet { g.vel_m.clone() } else { Vec::new() },
             rho_m: if verlet { g.rho_m.clone() } else { Vec::new() },
             tau: g.tau.clone(),
@@ -50,10 +47,10 @@ impl GroupState {
     }
 
     /// Puts the state into `g`, which holds the same particles (from the Part) in id order:
-    /// the per-particle data the state does not carry (the phase) follows its particle.
+    /// what the state does not carry (velocity, density, phase) follows its particle.
     fn put(self, g: &mut Group, what: &str) -> Result<()> {
         let n = g.len();
-        if self.idp.len() != n || self.pos.len() != n || self.vel.len() != n || self.rho.len() != n {
+        if self.idp.len() != n || self.pos.len() != n {
             bail!("{what}: {} particles in the state, {n} in the Part", self.idp.len());
         }
         for (name, len) in [("previous velocities", self.vel_m.len()), ("previous densities", self.rho_m.len())] {
@@ -81,10 +78,10 @@ impl GroupState {
         if !g.phase.is_empty() {
             g.phase = from.iter().map(|&i| g.phase[i]).collect();
         }
+        g.vel = from.iter().map(|&i| g.vel[i]).collect();
+        g.rho = from.iter().map(|&i| g.rho[i]).collect();
         g.idp = self.idp;
         g.pos = self.pos;
-        g.vel = self.vel;
-        g.rho = self.rho;
         g.vel_m = if self.vel_m.is_empty() { g.vel.clone() } else { self.vel_m };
         g.rho_m = if self.rho_m.is_empty() { g.rho.clone() } else { self.rho_m };
         if !g.pos_m.is_empty() {
