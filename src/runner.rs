@@ -641,11 +641,11 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
         };
         return Err(e.context(format!("the run stopped; {log}")));
     }
-    if let Some(e) = closing.into_iter().next() {
-        return Err(e);
-    }
     if let Some(d) = diverged {
         return Err(anyhow::Error::new(d).context(format!("the run diverged and was stopped; the log is {}", opt.outdir.join("Run.out").display())));
+    }
+    if let Some(e) = closing.into_iter().next() {
+        return Err(e);
     }
     Ok(RunSummary {
         steps: tot.steps,
@@ -672,12 +672,12 @@ fn restart_hint(data: &std::path::Path, first_part: u32, cpart: u32) -> String {
     }
 }
 
-/// A warning as DualSPHysics prints it (`*** WARNING: ...`), kept for the list at the end.
 /// The largest CFL number a run takes without a warning: the variable time step is CFL times
 /// the shortest of the acoustic, force and viscous time scales (spec §4), and past 1 it is
 /// longer than one of them.
 const CFL_STABLE_MAX: f64 = 1.0;
 
+/// A warning as DualSPHysics prints it (`*** WARNING: ...`), kept for the list at the end.
 fn warn(log: &mut RunLog, list: &mut Vec<String>, msg: String) {
     log.line(format!("*** WARNING: {msg}"));
     list.push(msg);
