@@ -200,6 +200,10 @@ const NO_PARTICLE_EFFECT: &[&str] = &["setnormalinvert", "cellsout", "pointsmkou
 
 /// Limit on nested `runlist` calls, so a list that runs itself fails cleanly.
 const MAX_LIST_DEPTH: usize = 32;
+/// Commands (and list runs) that `runlist ... times` may expand to: far above any real case
+/// (a few thousand), far below what fills memory or never ends (`times="1e12"`, or lists
+/// nested with times 100, 1000, 1000).
+const MAX_EXPANDED: u64 = 1_000_000;
 
 pub struct CommandReader<'a> {
     pub cx: &'a mut Ctx,
@@ -207,12 +211,14 @@ pub struct CommandReader<'a> {
     pub lists: Vec<&'a Element>,
     pub out: Vec<Cmd>,
     depth: usize,
+    /// Commands and list runs so far, against [`MAX_EXPANDED`].
+    expanded: u64,
 }
 
 impl<'a> CommandReader<'a> {
     pub fn new(cx: &'a mut Ctx, case_dir: PathBuf, commands: Option<&'a Element>) -> Self {
         let lists = commands.map(|c| c.children_named("list").collect()).unwrap_or_default();
-        CommandReader { cx, case_dir, lists, out: Vec::new(), depth: 0 }
+        CommandReader { cx, case_dir, lists, out: Vec::new(), depth: 0, expanded: 0 }
     }
 
     fn push(&mut self, el: &Element, kind: CmdKind) {
@@ -222,7 +228,16 @@ impl<'a> CommandReader<'a> {
     /// Runs the commands of one list element (mainlist, list, predefinition).
     pub fn run(&mut self, list: &Element) -> Result<(), CaseError> {
         for c in list.elements() {
+            self.count(c)?;
             self.command(c)?;
+        }
+        Ok(())
+    }
+
+    fn count(&mut self, c: &Element) -> Result<(), CaseError> {
+        self.expanded += 1;
+        if self.expanded > MAX_EXPANDED {
+            return Err(self.cx.err(c, format!("the command lists expand to more than {MAX_EXPANDED} commands (runlist times?)")));
         }
         Ok(())
     }
@@ -495,6 +510,7 @@ impl<'a> CommandReader<'a> {
                 }
                 self.depth += 1;
                 for _ in 0..(times.max(0.0) as usize) {
+                    self.count(c)?;
                     self.run(list)?;
                 }
                 self.depth -= 1;

@@ -395,7 +395,8 @@ fn parse_bound(cx: &Ctx, el: &Element, raw: &str, is_max: bool) -> Result<Domain
     if rest.is_empty() {
         return Ok(DomainBound::Default);
     }
-    let (sign, body) = rest.split_at(1);
+    // The first character, whatever its width (a BOM or any non-ASCII sign is refused below).
+    let (sign, body) = rest.split_at(rest.chars().next().map_or(0, char::len_utf8));
     let grows = (sign == "+" && is_max) || (sign == "-" && !is_max);
     if !(sign == "+" || sign == "-") || !grows {
         return Err(cx.err(el, format!("domain limit \"{raw}\": use default-v for posmin and default+v for posmax")));

@@ -105,27 +105,37 @@ impl Document {
     }
 }
 
+/// Deepest element nesting accepted. Case files nest about 10 levels; the bound keeps a hostile
+/// file from overflowing the stack in the recursive walks (paths, drop) and from making the
+/// paths, which repeat every ancestor's name, grow with the square of the depth.
+pub const MAX_DEPTH: usize = 256;
+
 /// Byte offset → (line, column), both 1-based; columns count characters.
 struct LineIndex<'a> {
     text: &'a str,
     starts: Vec<usize>,
+    /// The last offset asked for and its 0-based column: elements come in file order, so
+    /// counting on from there keeps a file written on one line linear, not quadratic.
+    last: std::cell::Cell<(usize, usize)>,
 }
 
 impl<'a> LineIndex<'a> {
     fn new(text: &'a str) -> Self {
         let mut starts = vec![0];
         starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        LineIndex { text, starts }
+        LineIndex { text, starts, last: std::cell::Cell::new((0, 0)) }
     }
     fn pos(&self, offset: usize) -> Pos {
         let offset = offset.min(self.text.len());
         let line = self.starts.partition_point(|&s| s <= offset).max(1);
         let start = self.starts[line - 1];
-        let col = self
-            .text
-            .get(start..offset)
-            .map(|s| s.chars().count())
-            .unwrap_or(offset - start);
+        let (at, at_col) = self.last.get();
+        let on = (start..=offset).contains(&at).then(|| self.text.get(at..offset)).flatten();
+        let col = match on {
+            Some(s) => at_col + s.chars().count(),
+            None => self.text.get(start..offset).map(|s| s.chars().count()).unwrap_or(offset - start),
+        };
+        self.last.set((offset, col));
         Pos { line: line as u32, col: col as u32 + 1 }
     }
 }
@@ -156,6 +166,10 @@ fn parse_tree(text: &str, file: &str) -> Result<Element, XmlError> {
             Event::Start(e) | Event::Empty(e) if root.is_some() && stack.is_empty() => {
                 let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
                 return Err(err(tag_at, format!("second root element <{name}>")));
+            }
+            Event::Start(e) | Event::Empty(e) if stack.len() >= MAX_DEPTH => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                return Err(err(tag_at, format!("<{name}> is nested deeper than {MAX_DEPTH} levels")));
             }
             Event::Start(e) => {
                 let el = open_element(&e, lines.pos(tag_at)).map_err(|m| err(tag_at, m))?;
@@ -197,8 +211,14 @@ fn parse_tree(text: &str, file: &str) -> Result<Element, XmlError> {
 fn open_element(e: &BytesStart, pos: Pos) -> Result<Element, String> {
     let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
     let mut attrs = Vec::new();
-    for a in e.attributes().with_checks(true) {
+    // Duplicates are found with a set: quick-xml's own check compares each key with every
+    // earlier one, quadratic in the attributes of one element.
+    let mut keys = std::collections::HashSet::new();
+    for a in e.attributes().with_checks(false) {
         let a = a.map_err(|x| format!("bad attribute in <{name}>: {x}"))?;
+        if !keys.insert(a.key.into_inner()) {
+            return Err(format!("bad attribute in <{name}>: duplicated attribute {:?}", String::from_utf8_lossy(a.key.as_ref())));
+        }
         let an = String::from_utf8_lossy(a.key.as_ref()).trim().to_string();
         let v = a
             .unescape_value()
@@ -220,11 +240,15 @@ fn close_element(el: Element, stack: &mut Vec<Element>, root: &mut Option<Elemen
 /// share a name, so paths read `case/casedef/geometry`, not `case[1]/casedef[1]/geometry[1]`.
 fn tidy_paths(el: &mut Element) {
     fn walk(el: &mut Element, prefix: &str) {
-        let names: Vec<String> = el.children.iter().map(|c| c.name.clone()).collect();
-        let mut seen: std::collections::HashMap<&str, usize> = Default::default();
-        for (i, c) in el.children.iter_mut().enumerate() {
-            let n = names.iter().filter(|x| **x == names[i]).count();
-            let k = seen.entry(names[i].as_str()).or_insert(0);
+        // Counted once per name: a count per child would be quadratic in the number of siblings.
+        let mut count: std::collections::HashMap<String, usize> = Default::default();
+        for c in &el.children {
+            *count.entry(c.name.clone()).or_insert(0) += 1;
+        }
+        let mut seen: std::collections::HashMap<String, usize> = Default::default();
+        for c in el.children.iter_mut() {
+            let n = count[&c.name];
+            let k = seen.entry(c.name.clone()).or_insert(0);
             *k += 1;
             c.path = if n > 1 { format!("{prefix}/{}[{}]", c.name, k) } else { format!("{prefix}/{}", c.name) };
             let p = c.path.clone();
@@ -314,6 +338,28 @@ mod tests {
         assert!(e.line >= 2, "{e}");
         let e = parse("<case>\n <a>").unwrap_err();
         assert!(e.msg.contains("end of file"), "{e}");
+    }
+
+    #[test]
+    fn nesting_is_bounded() {
+        let deep = |n: usize, leaf: &str| format!("{}{leaf}{}", "<a>".repeat(n), "</a>".repeat(n));
+        assert!(parse(&deep(MAX_DEPTH, "")).is_ok());
+        assert!(parse(&deep(MAX_DEPTH - 1, "<b/>")).is_ok());
+        for s in [deep(MAX_DEPTH + 1, ""), deep(MAX_DEPTH, "<b/>"), deep(100_000, ""), "<a>".repeat(100_000)] {
+            let e = parse(&s).unwrap_err();
+            assert!(e.msg.contains("nested deeper"), "{e}");
+        }
+    }
+
+    #[test]
+    fn many_attributes_and_siblings_parse_in_linear_time() {
+        let attrs: String = (0..100_000).map(|i| format!(" a{i}=\"1\"")).collect();
+        let t = std::time::Instant::now();
+        assert_eq!(parse(&format!("<case{attrs}/>")).unwrap().attrs.len(), 100_000);
+        assert_eq!(parse(&format!("<case>{}</case>", "<a/>".repeat(100_000))).unwrap().children.len(), 100_000);
+        assert!(t.elapsed().as_secs_f64() < 2.0, "{:?}", t.elapsed());
+        let e = parse("<case a=\"1\" b=\"2\" a=\"3\"/>").unwrap_err();
+        assert!(e.msg.contains("duplicated attribute \"a\""), "{e}");
     }
 
     #[test]

@@ -15,16 +15,30 @@ pub fn read_stl(path: &Path) -> Result<Vec<Tri>, String> {
 
 /// Binary when the size matches the triangle count in the header (ASCII files may also start
 /// with "solid", so the size is the reliable test).
+///
+/// A file that is neither (no ASCII facets, or not text) names the triangle count its binary
+/// header claims, and an empty binary mesh is an error as an ASCII one is.
 pub fn parse_stl(b: &[u8]) -> Result<Vec<Tri>, String> {
+    let mut claim = None;
     if b.len() >= 84 {
         let n = u32::from_le_bytes([b[80], b[81], b[82], b[83]]) as usize;
         if n.checked_mul(50).and_then(|x| x.checked_add(84)) == Some(b.len()) {
+            if n == 0 {
+                return Err("binary STL with 0 triangles".into());
+            }
             return Ok(parse_binary(&b[84..], n));
         }
+        claim = Some(n);
     }
-    let text = std::str::from_utf8(b).map_err(|_| "neither a binary STL (size does not match its triangle count) nor ASCII text".to_string())?;
-    parse_ascii(text)
+    let not_binary = |what: &str| match claim {
+        Some(n) => format!("{what}, and not a binary STL either: its header claims {n} triangles ({} bytes) but the file has {} bytes", 84 + 50 * n as u64, b.len()),
+        None => format!("{what}, and too short ({} bytes) for a binary STL", b.len()),
+    };
+    let text = std::str::from_utf8(b).map_err(|_| not_binary("not ASCII text"))?;
+    parse_ascii(text).map_err(|e| if e == NO_FACETS { not_binary(NO_FACETS) } else { e })
 }
+
+const NO_FACETS: &str = "no facets found";
 
 fn parse_binary(b: &[u8], n: usize) -> Vec<Tri> {
     let f = |o: usize| f32::from_le_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]]) as f64;
@@ -64,7 +78,7 @@ fn parse_ascii(text: &str) -> Result<Vec<Tri>, String> {
         }
     }
     if tris.is_empty() {
-        return Err("no facets found".into());
+        return Err(NO_FACETS.into());
     }
     Ok(tris)
 }
@@ -88,6 +102,18 @@ mod tests {
         bin.extend([0u8; 2]);
         let b = parse_stl(&bin).unwrap();
         assert_eq!(a, b);
+    }
+
+    #[test]
+    fn wrong_or_empty_binary_is_an_error_naming_the_claim() {
+        let mut b = vec![b' '; 80];
+        b.extend(1_000_000_000u32.to_le_bytes());
+        let e = parse_stl(&b).unwrap_err();
+        assert!(e.contains("claims 1000000000 triangles") && e.contains("84 bytes"), "{e}");
+        let mut b = vec![0u8; 80];
+        b.extend(0u32.to_le_bytes());
+        assert_eq!(parse_stl(&b).unwrap_err(), "binary STL with 0 triangles");
+        assert!(parse_stl(b"solid x\nendsolid x\n").unwrap_err().contains("too short"));
     }
 
     proptest::proptest! {

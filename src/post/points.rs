@@ -96,6 +96,10 @@ pub fn read_points(path: &Path) -> Result<Vec<PointGroup>> {
     parse_points(&text).with_context(|| format!("points file {}", path.display()))
 }
 
+/// Most points a file may define (lists expanded): 10^7 points are 240 MB, and a count or a
+/// step mistyped by some orders of magnitude must be an error, not an allocation of terabytes.
+pub const MAX_POINTS: usize = 10_000_000;
+
 pub fn parse_points(text: &str) -> Result<Vec<PointGroup>> {
     // Tokens per line, comments removed.
     let lines: Vec<(usize, Vec<&str>)> = text
@@ -114,6 +118,8 @@ pub fn parse_points(text: &str) -> Result<Vec<PointGroup>> {
         .filter(|(_, t)| !t.is_empty())
         .collect();
     let mut groups = Vec::new();
+    // Points of the lists so far (explicit ones are bounded by the text).
+    let mut total = 0usize;
     let mut i = 0;
     let triple = |k: usize| -> Result<[f64; 3]> {
         let (ln, t) = lines.get(k).ok_or_else(|| {
@@ -165,15 +171,22 @@ pub fn parse_points(text: &str) -> Result<Vec<PointGroup>> {
                     for k in 0..3 {
                         if step[k] != 0.0 {
                             let n = ((third[k] - begin[k]) / step[k] + 1e-6).floor();
-                            if n < 0.0 {
+                            if !(n >= 0.0) {
                                 bail!("line {ln}: POINTSENDLIST end {:?} is not reached from {:?} with step {:?}", third, begin, step);
                             }
-                            c[k] = n as usize + 1;
+                            // Saturates: an absurd count is caught by the total below.
+                            c[k] = (n.min(MAX_POINTS as f64) as usize) + 1;
                         }
                     }
                     c
                 };
-                let mut pts = Vec::with_capacity(count.iter().product());
+                // In f64: counts of 1e12 multiply beyond usize.
+                let n = count.iter().map(|&c| c as f64).product::<f64>();
+                if n + total as f64 > MAX_POINTS as f64 {
+                    bail!("line {ln}: {key} expands to {n:e} points; a points file may define at most {MAX_POINTS} points");
+                }
+                total += n as usize;
+                let mut pts = Vec::with_capacity(n as usize);
                 for cx in 0..count[0] {
                     for cy in 0..count[1] {
                         for cz in 0..count[2] {
@@ -237,5 +250,22 @@ mod tests {
         assert_eq!(g[2].points, vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
         assert!(parse_points("POINTS\n1 2\n").is_err());
         assert!(parse_points("MOVE 1 2 3\n").is_err());
+    }
+
+    #[test]
+    fn absurd_counts_are_errors_not_allocations() {
+        for t in [
+            "POINTSLIST\n0 0 0\n1 1 1\n1e12 1 1\n",
+            "POINTSLIST\n0 0 0\n1 1 1\n1e308 1e308 1e308\n",
+            "POINTSENDLIST\n0 0 0\n1e-300 1 1\n1 0 0\n",
+            "POINTSENDLIST\n0 0 0\n1e-300 1 1\n1e300 0 0\n",
+            "POINTSENDLIST\n-inf 0 0\n1 1 1\ninf 0 0\n",
+            // Under the limit one by one, over it together.
+            &"POINTSLIST\n0 0 0\n1 1 1\n1000 1000 6\n".repeat(2),
+        ] {
+            let e = format!("{:#}", parse_points(t).expect_err(t));
+            assert!(e.contains("points"), "{t}: {e}");
+        }
+        assert_eq!(parse_points("POINTSLIST\n0 0 0\n1 1 1\n1000 100 10\n").unwrap()[0].points.len(), 1_000_000);
     }
 }

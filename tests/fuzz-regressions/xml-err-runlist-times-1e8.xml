@@ -1,0 +1,1 @@
+<case><casedef><geometry><definition dp="0.1"><pointmin x="0" y="0" z="0"/><pointmax x="1" y="1" z="1"/></definition><commands><list name="e"></list><list name="a"><runlist name="e" times="1000"/></list><list name="b"><runlist name="a" times="1000"/></list><mainlist><runlist name="b" times="100"/><runlist name="e" times="1e12"/></mainlist></commands></geometry></casedef></case>
