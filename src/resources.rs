@@ -34,6 +34,13 @@ pub fn run_bytes_per_particle(d3: bool, multiphase: bool) -> u64 {
     46 + solver
 }
 
+/// [`run_bytes_per_particle`] of `case`: 3D unless its definition or GenCase output says 2D,
+/// two-phase when it has `<nnphases>`.
+pub fn case_bytes_per_particle(case: &crate::case::Case) -> u64 {
+    let d3 = !case.geometry.as_ref().is_some_and(|g| g.data2d) && !case.constants.as_ref().is_some_and(|c| c.data2d);
+    run_bytes_per_particle(d3, !case.special.phases.is_empty())
+}
+
 /// What a case may take.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Budget {
@@ -51,9 +58,9 @@ impl Budget {
         Budget { max_particles, bytes_per_particle: GENCASE_BYTES_PER_PARTICLE, available: available_memory() }
     }
 
-    /// A run's budget on this machine.
-    pub fn run(max_particles: u64, d3: bool, multiphase: bool) -> Budget {
-        Budget { max_particles, bytes_per_particle: run_bytes_per_particle(d3, multiphase), available: available_memory() }
+    /// The budget of a run of `case` on this machine.
+    pub fn run(max_particles: u64, case: &crate::case::Case) -> Budget {
+        Budget { max_particles, bytes_per_particle: case_bytes_per_particle(case), available: available_memory() }
     }
 
     /// Refuses `bytes` for `what` when the machine does not have them.

@@ -178,7 +178,7 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             let mut s = Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?;
             match r.state {
                 Some(st) => {
-                    s.restore(st).with_context(|| format!("the solver state beside {}", r.file.display()))?;
+                    s.restore(st).with_context(|| format!("the solver state beside {} belongs to another run (delete it to restart as DualSPHysics does)", r.file.display()))?;
                     log.line(format!("  with the solver state {} (continues bit for bit)", crate::restart::state_file::beside(&r.file).display()));
                 }
                 None if r.begin.first != 0 => warn(&mut log, &mut warnings, format!(

@@ -744,8 +744,7 @@ pub fn load_input_dp(path: &Path, dp: Option<f64>) -> Result<Input> {
 /// allocated.
 pub fn load_input_limited(path: &Path, dp: Option<f64>, max_particles: u64) -> Result<Input> {
     let mut case = Case::load_dp(path, dp).map_err(|e| anyhow!("{e}"))?;
-    let d3 = !case.geometry.as_ref().is_some_and(|g| g.data2d) && !case.constants.as_ref().is_some_and(|c| c.data2d);
-    let budget = crate::resources::Budget::run(max_particles, d3, !case.special.phases.is_empty());
+    let budget = crate::resources::Budget::run(max_particles, &case);
     // A `_Def.xml` that also carries GenCase's <execution><particles> (a GenCase output saved
     // under the input's name, as some published cases are) is generated again when its .bi4
     // is not there, as GenCase would.

@@ -173,6 +173,15 @@ pub fn speed_stats(pd: &rsph::io::partdata::PartData, nbound: u32) -> (f64, f64,
     (v[0], v[v.len() / 100], rms)
 }
 
+/// `rsph run` of CaseDambreakVal2D at dp 0.02 into `out` to `tmax` seconds, a Part every
+/// 0.01 s, 2 threads: the small Verlet run of the kill and disk-fault tests.
+pub fn dambreak2d_coarse_args(out: &Path, tmax: f64) -> Vec<String> {
+    let case = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml");
+    let mut v: Vec<String> = vec!["run".into(), case.display().to_string(), out.display().to_string()];
+    v.extend(["-dp:0.02".to_string(), format!("-tmax:{tmax}"), "-tout:0.01".into(), "-ompthreads:2".into(), "--quiet".into()]);
+    v
+}
+
 /// Part numbers of the run folder `dir` (`dir/data/Part_NNNN.bi4`), sorted.
 pub fn part_numbers(dir: &Path) -> Vec<u32> {
     let mut v: Vec<u32> = std::fs::read_dir(dir.join("data"))

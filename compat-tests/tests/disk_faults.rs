@@ -10,15 +10,6 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn case() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml")
-}
-
-fn run_args(out: &Path, tmax: &str) -> Vec<String> {
-    let c = case();
-    ["run", c.to_str().unwrap(), out.to_str().unwrap(), "-dp:0.02", tmax, "-tout:0.01", "-ompthreads:2", "--quiet"].iter().map(|s| s.to_string()).collect()
-}
-
 fn rsph_exit(args: &[String]) -> (i32, String) {
     compat_tests::rsph_exit(&args.iter().map(String::as_str).collect::<Vec<_>>())
 }
@@ -74,7 +65,7 @@ fn a_full_disk_stops_the_run_with_the_file_named_and_it_goes_on_from_its_last_pa
         return;
     };
     let out = fs.0.join("run");
-    let (code, err) = rsph_exit(&run_args(&out, "-tmax:0.1"));
+    let (code, err) = rsph_exit(&compat_tests::dambreak2d_coarse_args(&out, 0.1));
     println!("exit code {code}: {err}");
     assert_ne!(code, 0, "a run on a full disk ended with exit code 0");
     assert!(err.contains("No space left on device"), "the cause is not named: {err}");
@@ -87,10 +78,10 @@ fn a_full_disk_stops_the_run_with_the_file_named_and_it_goes_on_from_its_last_pa
 
     // Go on from that Part elsewhere; the end is the unbroken run's, bit for bit.
     let (rest, full) = (b.join("rest"), b.join("unbroken"));
-    let mut args = run_args(&rest, "-tmax:0.1");
+    let mut args = compat_tests::dambreak2d_coarse_args(&rest, 0.1);
     args.extend([format!("-partbegin:{last}"), out.join("data").display().to_string()]);
     assert_eq!(rsph_exit(&args), (0, String::new()), "the restart from Part {last}");
-    assert_eq!(rsph_exit(&run_args(&full, "-tmax:0.1")).0, 0, "the unbroken run");
+    assert_eq!(rsph_exit(&compat_tests::dambreak2d_coarse_args(&full, 0.1)).0, 0, "the unbroken run");
     let n = *compat_tests::part_numbers(&full).last().expect("Parts");
     let read = |d: &Path| rsph::io::partdata::PartData::read(d.join(format!("data/Part_{n:04}.bi4"))).expect("Part");
     let (a, r) = (read(&full), read(&rest));
@@ -109,7 +100,7 @@ fn a_folder_that_cannot_be_written_is_refused_by_name_and_its_files_stay_intact(
         None => b.join("run"),
     };
     // An earlier run in the folder, then the folder made read-only and the case run into it again.
-    assert_eq!(rsph_exit(&run_args(&out, "-tmax:0.02")).0, 0, "the first run");
+    assert_eq!(rsph_exit(&compat_tests::dambreak2d_coarse_args(&out, 0.02)).0, 0, "the first run");
     let before = files(&out);
     let made_read_only = match &fs {
         Some(f) => f.remount_read_only(),
@@ -120,7 +111,7 @@ fn a_folder_that_cannot_be_written_is_refused_by_name_and_its_files_stay_intact(
         }
     };
     assert!(made_read_only, "could not make {} read-only", out.display());
-    let (code, err) = rsph_exit(&run_args(&out, "-tmax:0.02"));
+    let (code, err) = rsph_exit(&compat_tests::dambreak2d_coarse_args(&out, 0.02));
     println!("exit code {code}: {err}");
     if fs.is_none() && code == 0 {
         eprintln!("skipping the rest: this user writes into folders without write permission (root without a tmpfs)");

@@ -18,13 +18,8 @@ use rsph::restart::state_file;
 
 const KILLS: usize = 10;
 
-fn case() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../xml-cases/CaseDambreakVal2D/CaseDambreakVal2D_Def.xml")
-}
-
 fn run_args(out: &Path) -> Vec<String> {
-    let c = case();
-    ["run", c.to_str().unwrap(), out.to_str().unwrap(), "-dp:0.02", "-tmax:0.4", "-tout:0.01", "-ompthreads:2", "--quiet"].iter().map(|s| s.to_string()).collect()
+    compat_tests::dambreak2d_coarse_args(out, 0.4)
 }
 
 fn spawn(bin: &Path, args: &[String]) -> std::process::Child {

@@ -216,27 +216,23 @@ pub fn run(a: Args) -> Result<i32> {
         let cw = work.join(c.name);
         std::fs::create_dir_all(&cw)?;
         let case = edited_case(&dir.join(c.def), c.edit, &c.name.replace('-', ""), &cw)?;
-        let g = generate_with(&case, &Budget::run(0, !case.geometry.as_ref().is_some_and(|g| g.data2d), !case.special.phases.is_empty()))?;
+        let g = generate_with(&case, &Budget::run(0, &case))?;
         let base = cw.join(&case.name);
         output::write_all(&case, &g, &base).with_context(|| format!("writing {}", base.display()))?;
         let np = g.particles.len() as u64;
         let xml = base.with_extension("xml");
-        let common = |out: &Path| -> Vec<String> {
-            vec![format!("-tmax:{}", c.tmax), format!("-tout:{}", c.tout), "-sv:none".into(), format!("-ompthreads:{}", a.threads), out.display().to_string()]
-        };
+        let options = [format!("-tmax:{}", c.tmax), format!("-tout:{}", c.tout), "-sv:none".into(), format!("-ompthreads:{}", a.threads)];
         let dsph_bin = dsph_dir.as_ref().map(|d| d.join(c.dsph.binary())).filter(|b| b.is_file());
         let (mut ours, mut theirs) = (Vec::new(), Vec::new());
         for r in 0..a.repeat {
             let out = cw.join(format!("rsph{r}"));
             let mut cmd = Command::new(&me);
-            let args = common(&out);
-            cmd.arg("run").arg(&xml).arg(&args[4]).args(&args[..4]).arg("--quiet");
+            cmd.arg("run").arg(&xml).arg(&out).args(&options).arg("--quiet");
             ours.push(timed(cmd, &out, np, "rsph")?);
             if let Some(bin) = &dsph_bin {
                 let out = cw.join(format!("dsph{r}"));
-                let args = common(&out);
                 let mut cmd = Command::new(bin);
-                cmd.arg(base.as_os_str()).arg(&args[4]).args(&args[..4]);
+                cmd.arg(&base).arg(&out).args(&options);
                 theirs.push(timed(cmd, &out, np, c.dsph.binary())?);
             }
         }

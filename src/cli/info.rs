@@ -76,8 +76,7 @@ pub fn report(case: &Case) -> Report {
             let t = if b.kind == BlockKind::Fluid { "mkfluid" } else { "mkbound" };
             let _ = writeln!(s, "  {:<8} mk {:>4} ({t} {:>3}) {:>10}  ids {}..{}", b.kind.xml_name(), b.mk, b.mktype, b.count, b.begin, b.begin + b.count);
         }
-        let d3 = !case.geometry.as_ref().is_some_and(|g| g.data2d) && !case.constants.as_ref().is_some_and(|c| c.data2d);
-        let per = crate::resources::run_bytes_per_particle(d3, !case.special.phases.is_empty());
+        let per = crate::resources::case_bytes_per_particle(case);
         let avail = crate::resources::available_memory().map_or("unknown".to_string(), crate::resources::size);
         let _ = writeln!(s, "Memory of a run (estimate): {} ({total} particles x {per} bytes); available on this machine: {avail}", crate::resources::size(total * per));
     }

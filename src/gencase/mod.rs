@@ -68,14 +68,22 @@ impl Painter {
         self.warnings.push(Warning { at: at.clone(), msg });
     }
 
-    /// A draw or fill of the current mk: painted, or a warning that it made nothing.
-    fn paint_new(&mut self, cells: &[usize], at: &Loc, nothing: impl FnOnce() -> String) {
+    /// What a draw or fill of the current mk made: a warning when nothing, else the mk is
+    /// one that was painted (erasing with mkvoid is neither).
+    fn record(&mut self, made: bool, at: &Loc, nothing: impl FnOnce() -> String) {
         if self.sel == MkSel::Void {
-        } else if cells.is_empty() {
+            return;
+        }
+        if !made {
             self.warn(at, nothing());
         } else if !self.painted.iter().any(|(m, _)| *m == self.sel) {
             self.painted.push((self.sel, at.clone()));
         }
+    }
+
+    /// A draw or fill of the current mk on the lattice.
+    fn paint_new(&mut self, cells: &[usize], at: &Loc, nothing: impl FnOnce() -> String) {
+        self.record(!cells.is_empty(), at, nothing);
         self.paint(cells);
     }
 
@@ -223,11 +231,7 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
                         p.canvas.cells[c] = code;
                     }
                     p.log.push(format!("free drawing: {} free particles", pts.len()));
-                    if pts.is_empty() && p.sel != MkSel::Void {
-                        p.warn(&cmd.at, "this shape in free drawing mode makes no particles".into());
-                    } else if !p.painted.iter().any(|(m, _)| *m == p.sel) {
-                        p.painted.push((p.sel, cmd.at.clone()));
-                    }
+                    p.record(!pts.is_empty(), &cmd.at, || "this shape in free drawing mode makes no particles".into());
                     freedraw::add(&mut p.canvas, p.sel, &pts, &cmd.at)?;
                     continue;
                 }

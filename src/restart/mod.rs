@@ -75,11 +75,7 @@ impl PartBegin {
         });
         let state_path = state_file::beside(&file);
         let state = if self.first != 0 && state_path.exists() {
-            let st = state_file::read(&state_path).context("the solver state beside the PART to restart from (delete it to restart as DualSPHysics does)")?;
-            if st.time.to_bits() != part.time.to_bits() {
-                bail!("{} is at t = {} s, {} at t = {} s: the state belongs to another run (delete it to restart as DualSPHysics does)", state_path.display(), st.time, file.display(), part.time);
-            }
-            Some(st)
+            Some(state_file::read(&state_path).context("the solver state beside the PART to restart from (delete it to restart as DualSPHysics does)")?)
         } else {
             None
         };
