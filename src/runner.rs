@@ -133,7 +133,7 @@ pub fn run(scene: Scene, particles: ParticleSet, opt: RunOptions) -> Result<RunS
     pool.install(|| run_in_pool(scene, particles, opt))
 }
 
-fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) -> Result<RunSummary> {
+fn run_in_pool(scene: Scene, particles: ParticleSet, mut opt: RunOptions) -> Result<RunSummary> {
     let opt_restart = opt.restart.take();
     let opt = &opt;
     let t_start = Instant::now();
@@ -168,14 +168,18 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
     let first_part = opt_restart.as_ref().map_or(0, |r| r.begin.first);
     let mut out = RunOutput::create(&opt.outdir, &opt.dirdataout, opt.save, id.clone(), &scene, &particles.blocks, first_part)?;
     let restarted = opt_restart.is_some();
+    let np_case = particles.len() as u64;
+    // The solver sorts particles by kind with the blocks; output keeps its own copy.
+    let blocks = particles.blocks.clone();
     let mut solver = match opt_restart {
-        None => Solver::new(scene, &particles)?,
+        None => Solver::new(scene, particles)?,
         Some(r) => {
+            drop(particles);
             log.line(format!("PartBegin={}", r.begin.part));
             log.line(format!("PartBeginDir=\"{}\"", r.begin.dir.display()));
             log.line(format!("PartBeginFirst={}", r.begin.first));
             log.line(format!("Restarting from {} at t = {} s", r.file.display(), g(r.time, 9)));
-            let mut s = Solver::resume(scene, &r.particles, r.time, r.symplectic_dt_pre)?;
+            let mut s = Solver::resume(scene, r.particles, r.time, r.symplectic_dt_pre)?;
             match r.state {
                 Some(st) => {
                     s.restore(st).with_context(|| format!("the solver state beside {} belongs to another run (delete it to restart as DualSPHysics does)", r.file.display()))?;
@@ -191,9 +195,6 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             s
         }
     };
-    let np_case = particles.len() as u64;
-    let blocks = std::mem::take(&mut particles.blocks);
-    drop(particles);
     let t_begin = solver.time;
     solver.set_divergence_checks(opt.divergence_checks);
     if let Some((step, idp)) = opt.inject_nan {
@@ -281,7 +282,12 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
     let mut timer_save = 0.0;
 
     // PART 0: the initial state.
-    let save = |solver: &Solver, out: &mut RunOutput, cpart: u32, acc: &PartAcc, sim: f64| -> Result<()> {
+    // The Part's and the state's copies of the particles are made in the room the solver frees
+    // for them (Solver::with_output_room); the memory figures are the solver's before that.
+    // Returns the solver's arrays as they were held (the report at the end uses the last).
+    let save = |solver: &mut Solver, out: &mut RunOutput, cpart: u32, acc: &PartAcc, sim: f64| -> Result<Vec<(&'static str, usize)>> {
+        let held = solver.memory();
+        let mem: usize = held.iter().map(|e| e.1).sum();
         let (dmin, dmax, nct) = solver.fluid_domain();
         let np = solver.np();
         let count = |m: u8| acc.out.iter().filter(|o| o.motive == m).count() as u32;
@@ -302,12 +308,14 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             npbin: solver.bound.len() as u32,
             npbout: 0,
             npf: solver.fluid.len() as u32,
-            cpualloc: solver.memory_bytes() as i64,
+            cpualloc: mem as i64,
             symplectic_dt_pre: (sc.step == crate::scene::StepAlgorithm::Symplectic).then_some(solver.dt_pre),
         };
-        out.save_state(cpart, || solver.state())?;
-        let snap = solver.snapshot();
-        out.save_part(&solver.scene, &blocks, cpart, solver.time, solver.nstep, snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))?;
+        solver.with_output_room(|solver| -> Result<()> {
+            out.save_state(cpart, || solver.state())?;
+            let snap = solver.snapshot(solver.scene.save_pos_double);
+            out.save_part(&solver.scene, &blocks, cpart, solver.time, solver.nstep, snap, &acc.out, &stats, (dmin, dmax), acc.t0.map(|t| t.elapsed().as_secs_f64()).unwrap_or(0.0))
+        })?;
         let row = PartRow {
             part: cpart,
             time: solver.time,
@@ -326,17 +334,17 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             out_mov: count(MOTIVE_MOVEMENT) as u64,
             dt_min: if acc.steps > 0 { acc.dt_min } else { 0.0 },
             dt_max: acc.dt_max,
-            mem_cpu: solver.memory_bytes() as u64,
+            mem_cpu: mem as u64,
         };
         out.parts_csv.push(row.line());
         out.write_parts_csv(false)?;
-        Ok(())
+        Ok(held)
     };
     if let Some(gs) = gauges.as_mut() {
         gs.calculate_solver(&solver)?;
     }
     let ts = Instant::now();
-    save(&solver, &mut out, cpart, &acc, 0.0)?;
+    let mut held = save(&mut solver, &mut out, cpart, &acc, 0.0)?;
     solver.dt_error = f64::MIN;
     if let Some(gs) = gauges.as_mut() {
         gs.save_part(cpart)?;
@@ -430,7 +438,7 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
                 let ts = Instant::now();
                 let sim = sim_start.elapsed().as_secs_f64();
                 let saved = (|| -> Result<()> {
-                    save(&solver, &mut out, cpart, &acc, sim)?;
+                    held = save(&mut solver, &mut out, cpart, &acc, sim)?;
                     if let Some(gs) = gauges.as_mut() {
                         gs.save_part(cpart)?;
                     }
@@ -575,8 +583,11 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
     log.line(format!("Interactions (checked)...........: {} ({:.4e}/s, {:.1} per particle-step)", kint(tot.checked), tot.checked as f64 / sim_wall.max(1e-12), tot.checked as f64 / tot.particle_steps.max(1) as f64));
     log.line(format!("Time steps raised to DtMin.......: {}", tot.dt_modif));
     log.line(format!("Maximum number of cells..........: {}", kint(solver.grid.ncells() as u64)));
-    log.line(format!("CPU Memory.......................: {} ({:.2} MiB)", kint(solver.memory_bytes() as u64), solver.memory_bytes() as f64 / 1048576.0));
-    for l in crate::output::memory::report(&solver.memory(), np_case, crate::output::memory::peak_rss()) {
+    // As the solver held them at the last Part (the Part itself is written in the room it
+    // frees for it, Solver::with_output_room).
+    let held_bytes: usize = held.iter().map(|e| e.1).sum();
+    log.line(format!("CPU Memory.......................: {} ({:.2} MiB)", kint(held_bytes as u64), held_bytes as f64 / 1048576.0));
+    for l in crate::output::memory::report(&held, np_case, crate::output::memory::peak_rss()) {
         log.line(l);
     }
     let t = solver.timers;
@@ -614,7 +625,7 @@ fn run_in_pool(scene: Scene, mut particles: ParticleSet, mut opt: RunOptions) ->
             np: np_case,
             t_simul: sim_wall,
             t_total: total_wall,
-            mem_cpu: solver.memory_bytes() as u64,
+            mem_cpu: held_bytes as u64,
             steps: tot.steps,
             gpips,
             physical_time: solver.time,

@@ -79,7 +79,7 @@ fn run(name: &str, text: &str, ov: Overrides, times: &[f64]) -> Run {
     // of a step would hand its work to another thread and wait (two context switches each).
     let pool = rayon::ThreadPoolBuilder::new().build().expect("thread pool");
     pool.install(|| {
-        let mut s = Solver::new(scene, &input.particles).expect("solver");
+        let mut s = Solver::new(scene, input.particles.clone()).expect("solver");
         let nf = s.fluid.len();
         let dp = input.constants.dp;
         let mut snaps = Vec::new();

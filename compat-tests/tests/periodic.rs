@@ -32,7 +32,7 @@ fn run(gx: Option<f64>, tmax: f64) -> (Solver, Vec<(u32, f64, f64)>) {
     // In a pool, as the runner steps (see nn_poiseuille.rs).
     let pool = rayon::ThreadPoolBuilder::new().build().expect("thread pool");
     let s = pool.install(|| {
-        let mut s = Solver::new(scene, ps).expect("solver");
+        let mut s = Solver::new(scene, ps.clone()).expect("solver");
         while s.time < tmax {
             s.step().expect("step");
         }
@@ -75,7 +75,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
     };
     let t0 = std::time::Instant::now();
     let (s, init) = run(None, 1.0);
-    let snap = s.snapshot();
+    let snap = s.snapshot(true);
     let nfluid = s.fluid.len();
     println!("t = {:.4} s after {} steps ({:.1} s wall), {} fluid particles of {}", s.time, s.nstep, t0.elapsed().as_secs_f64(), nfluid, init.len());
     assert_eq!(nfluid, init.len(), "fluid particles lost");
@@ -87,7 +87,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
         if !fluid_ids.contains(&snap.idp[i]) {
             continue;
         }
-        let k = ((snap.pos[i][2] - 0.0) / 0.05).floor();
+        let k = ((snap.pos.f64(i)[2] - 0.0) / 0.05).floor();
         if (0.0..20.0).contains(&k) {
             sum[k as usize] += snap.vel[i][0] as f64;
             cnt[k as usize] += 1;
@@ -148,7 +148,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
     for &(id, x0, z0) in &init {
         if x0 > 0.9 && (z0 - 0.5).abs() < 0.2 {
             let i = snap.idp.iter().position(|&q| q == id).expect("id kept");
-            let x = snap.pos[i][0];
+            let x = snap.pos.f64(i)[0];
             assert!(x >= dmin && x < dmax, "id {id} at x={x} outside [{dmin}, {dmax})");
             if x < x0 - 0.5 {
                 crossed += 1;
@@ -162,7 +162,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
 #[test]
 fn periodic_channel_at_rest_stays_at_rest() {
     let (s, init) = run(Some(0.0), 0.5);
-    let snap = s.snapshot();
+    let snap = s.snapshot(true);
     let vmax = snap.vel.iter().map(|v| (v[0] * v[0] + v[2] * v[2]).sqrt()).fold(0.0f32, f32::max);
     println!("rest channel: t={:.3} s, {} steps, {} fluid of {}, max |v| = {vmax:.3e} m/s", s.time, s.nstep, s.fluid.len(), init.len());
     assert_eq!(s.fluid.len(), init.len());

@@ -205,15 +205,15 @@ fn state_bits(threads: usize, steps: u32, symplectic: bool) -> Vec<u64> {
     let scene = Scene::new(&input.case, &input.constants, &input.particles, &ov).expect("scene");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
     pool.install(|| {
-        let mut s = Solver::new(scene, &input.particles).expect("solver");
+        let mut s = Solver::new(scene, input.particles.clone()).expect("solver");
         for _ in 0..steps {
             s.step().expect("step");
         }
-        let snap = s.snapshot();
+        let snap = s.snapshot(true);
         let mut bits: Vec<u64> = Vec::new();
         for i in 0..snap.idp.len() {
             bits.push(snap.idp[i] as u64);
-            bits.extend(snap.pos[i].iter().map(|v| v.to_bits()));
+            bits.extend(snap.pos.f64(i).iter().map(|v| v.to_bits()));
             bits.extend(snap.vel[i].iter().map(|v| v.to_bits() as u64));
             bits.push(snap.rho[i].to_bits() as u64);
         }

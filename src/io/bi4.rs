@@ -1010,7 +1010,7 @@ fn put_item(out: &mut Vec<u8>, it: &Item, sink: &mut Sink) -> std::result::Resul
     out.extend_from_slice(&def);
     out.extend_from_slice(&vals);
     for a in &it.arrays {
-        put_array(out, a)?;
+        put_array(out, a, sink)?;
         sink(out).map_err(EncFail::Io)?;
     }
     for c in &it.items {
@@ -1041,11 +1041,22 @@ fn put_value(out: &mut Vec<u8>, v: &Value) -> EncResult {
     Ok(())
 }
 
-fn put_all<T: Le>(out: &mut Vec<u8>, v: &[T]) {
-    v.iter().for_each(|x| x.put(out));
+/// Bytes an array's data is encoded in before they go to the sink: a file of any size is
+/// written through a buffer of this size, not one as large as its largest array.
+const CHUNK: usize = 1 << 20;
+
+/// Appends `v`'s elements to `out`, handing `out` to the sink whenever it holds a chunk.
+fn put_all<T: Le>(out: &mut Vec<u8>, v: &[T], sink: &mut Sink) -> std::result::Result<(), EncFail> {
+    for part in v.chunks((CHUNK / T::N).max(1)) {
+        part.iter().for_each(|x| x.put(out));
+        if out.len() >= CHUNK {
+            sink(out).map_err(EncFail::Io)?;
+        }
+    }
+    Ok(())
 }
 
-fn put_array(out: &mut Vec<u8>, a: &Array) -> EncResult {
+fn put_array(out: &mut Vec<u8>, a: &Array, sink: &mut Sink) -> std::result::Result<(), EncFail> {
     let datasize = match (&a.data, elem_size(a.data.type_code())) {
         (ArrayData::Text(v), _) => v.iter().map(|s| 4 + s.len()).sum(),
         (d, Some(esize)) => d.len() * esize,
@@ -1061,7 +1072,7 @@ fn put_array(out: &mut Vec<u8>, a: &Array) -> EncResult {
 
     len32(def.len(), "ArrayDef size")?.put(out);
     out.extend_from_slice(&def);
-    out.reserve(datasize);
+    out.reserve(datasize.min(CHUNK));
     match &a.data {
         ArrayData::Text(v) => {
             for s in v {
@@ -1069,20 +1080,20 @@ fn put_array(out: &mut Vec<u8>, a: &Array) -> EncResult {
             }
         }
         ArrayData::Bool(v) => v.iter().for_each(|&b| put_bool(out, b)),
-        ArrayData::Char(v) => put_all(out, v),
-        ArrayData::Uchar(v) => out.extend_from_slice(v),
-        ArrayData::Short(v) => put_all(out, v),
-        ArrayData::Ushort(v) => put_all(out, v),
-        ArrayData::Int(v) => put_all(out, v),
-        ArrayData::Uint(v) => put_all(out, v),
-        ArrayData::Llong(v) => put_all(out, v),
-        ArrayData::Ullong(v) => put_all(out, v),
-        ArrayData::Float(v) => put_all(out, v),
-        ArrayData::Double(v) => put_all(out, v),
-        ArrayData::Int3(v) => put_all(out, v),
-        ArrayData::Uint3(v) => put_all(out, v),
-        ArrayData::Float3(v) => put_all(out, v),
-        ArrayData::Double3(v) => put_all(out, v),
+        ArrayData::Char(v) => put_all(out, v, sink)?,
+        ArrayData::Uchar(v) => put_all(out, v, sink)?,
+        ArrayData::Short(v) => put_all(out, v, sink)?,
+        ArrayData::Ushort(v) => put_all(out, v, sink)?,
+        ArrayData::Int(v) => put_all(out, v, sink)?,
+        ArrayData::Uint(v) => put_all(out, v, sink)?,
+        ArrayData::Llong(v) => put_all(out, v, sink)?,
+        ArrayData::Ullong(v) => put_all(out, v, sink)?,
+        ArrayData::Float(v) => put_all(out, v, sink)?,
+        ArrayData::Double(v) => put_all(out, v, sink)?,
+        ArrayData::Int3(v) => put_all(out, v, sink)?,
+        ArrayData::Uint3(v) => put_all(out, v, sink)?,
+        ArrayData::Float3(v) => put_all(out, v, sink)?,
+        ArrayData::Double3(v) => put_all(out, v, sink)?,
     }
     Ok(())
 }

@@ -63,6 +63,43 @@ pub struct PartHeader {
 /// (1/s), shear stress ρ·η·γ̇ (Pa). DualSPHysics' readers look arrays up by name and skip them.
 pub const RHEOLOGY_ARRAYS: [&str; 3] = ["ViscEff", "StrainRate", "Stress"];
 
+/// Positions in the precision a Part file holds them: `Pos` (single, DualSPHysics' solver
+/// default) or `Posd` (double: GenCase, `SavePosDouble`).
+#[derive(Debug, Clone)]
+pub enum PartPos {
+    Single(Vec<[f32; 3]>),
+    Double(Vec<[f64; 3]>),
+}
+
+impl PartPos {
+    pub fn single(p: &[[f64; 3]]) -> PartPos {
+        PartPos::Single(p.iter().map(|p| p.map(|c| c as f32)).collect())
+    }
+    pub fn len(&self) -> usize {
+        match self {
+            PartPos::Single(p) => p.len(),
+            PartPos::Double(p) => p.len(),
+        }
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Position `i` (exact for `Double`).
+    pub fn f64(&self, i: usize) -> [f64; 3] {
+        match self {
+            PartPos::Single(p) => p[i].map(f64::from),
+            PartPos::Double(p) => p[i],
+        }
+    }
+    /// Position `i` in single precision (as VTK and CSV files write it).
+    pub fn f32(&self, i: usize) -> [f32; 3] {
+        match self {
+            PartPos::Single(p) => p[i],
+            PartPos::Double(p) => p[i].map(|c| c as f32),
+        }
+    }
+}
+
 /// One particle snapshot: the root values plus the `PART_NNNN` child with its arrays (spec §5.4).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PartData {
@@ -175,10 +212,17 @@ impl PartData {
     /// The root item as GenCase / the solver write it: header values, then `PART_NNNN` with Cpart, TimeStep,
     /// Npok, Nout, Step, RunTime, DomainMin, DomainMax, the extra values, and arrays Idp, Pos|Posd, Vel,
     /// Rhop, extra arrays. `pos_double` selects `Posd` (GenCase, SavePosDouble=1) over `Pos` (solver default).
-    pub fn into_item(self, pos_double: bool) -> Result<Item> {
+    pub fn into_item(mut self, pos_double: bool) -> Result<Item> {
+        let pos = std::mem::take(&mut self.pos);
+        self.into_item_with(if pos_double { PartPos::Double(pos) } else { PartPos::single(&pos) })
+    }
+
+    /// [`PartData::into_item`] with the positions given apart (`self.pos` is not read): the
+    /// solver hands them over already in the file's precision.
+    pub fn into_item_with(self, pos: PartPos) -> Result<Item> {
         let n = self.idp.len();
         for (name, len) in [
-            ("Pos", self.pos.len()),
+            ("Pos", pos.len()),
             ("Vel", self.vel.len()),
             ("Rhop", self.rhop.len()),
         ] {
@@ -208,13 +252,9 @@ impl PartData {
         ];
         part.values.extend(self.extra_values.iter().cloned());
         // The arrays move into the item: a Part is not copied on its way to the file.
-        let pos = if pos_double {
-            Array::new("Posd", ArrayData::Double3(self.pos))
-        } else {
-            Array::new(
-                "Pos",
-                ArrayData::Float3(self.pos.iter().map(|p| p.map(|c| c as f32)).collect()),
-            )
+        let pos = match pos {
+            PartPos::Double(p) => Array::new("Posd", ArrayData::Double3(p)),
+            PartPos::Single(p) => Array::new("Pos", ArrayData::Float3(p)),
         };
         part.arrays = vec![
             Array::new("Idp", ArrayData::Uint(self.idp)),
@@ -229,9 +269,15 @@ impl PartData {
 }
 
 /// Writes a `JPartDataBi4` file (Case.bi4 layout with `pos_double`, Part_NNNN.bi4 layout without), atomically.
-pub fn write_part(path: impl AsRef<Path>, part: PartData, pos_double: bool) -> Result<()> {
+pub fn write_part(path: impl AsRef<Path>, mut part: PartData, pos_double: bool) -> Result<()> {
+    let pos = std::mem::take(&mut part.pos);
+    write_part_with(path, part, if pos_double { PartPos::Double(pos) } else { PartPos::single(&pos) })
+}
+
+/// [`write_part`] with the positions given apart, in the precision they are written in.
+pub fn write_part_with(path: impl AsRef<Path>, part: PartData, pos: PartPos) -> Result<()> {
     let path = path.as_ref();
-    let item = part.into_item(pos_double).map_err(|e| match e {
+    let item = part.into_item_with(pos).map_err(|e| match e {
         Bi4Error::Encode { msg, .. } => Bi4Error::Encode {
             file: path.display().to_string(),
             msg,

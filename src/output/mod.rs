@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 
 use crate::io::bi4::{self, Item};
-use crate::io::partdata::{write_part, PartData, CODE_HEAD, CODE_INFO, CODE_OUT};
+use crate::io::partdata::{write_part_with, PartData, CODE_HEAD, CODE_INFO, CODE_OUT};
 use crate::io::vtk::{write_points, VtkArray, VtkData};
 use crate::particles::Blocks;
 use crate::restart::state_file;
@@ -150,7 +150,7 @@ impl RunOutput {
             domain_max: domain.1,
             extra_values: stats.values(nort),
             idp: snap.idp,
-            pos: snap.pos,
+            pos: Vec::new(),
             vel: snap.vel,
             rhop: snap.rho,
             extra,
@@ -158,7 +158,7 @@ impl RunOutput {
         if self.save.binx {
             let name = format!("Part_{cpart:04}.bi4");
             let (root, entry) = parts::info_items(&pd, parts::header(scene, blocks, &self.id, false), run_time, stats.timesim)?;
-            write_part(self.data.join(&name), pd, scene.save_pos_double)?;
+            write_part_with(self.data.join(&name), pd, snap.pos)?;
             if self.info_items.is_empty() {
                 self.info_items.push(root);
             }
@@ -184,7 +184,7 @@ impl RunOutput {
 
     fn save_vtk(&self, cpart: u32, snap: &Snapshot, scene: &Scene, blocks: &Blocks) -> Result<()> {
         let tait = crate::solver::eos::Tait::new(scene.b, scene.rho0, scene.gamma);
-        let pts: Vec<[f32; 3]> = snap.pos.iter().map(|p| p.map(|c| c as f32)).collect();
+        let pts: Vec<[f32; 3]> = (0..snap.pos.len()).map(|i| snap.pos.f32(i)).collect();
         let mut arrays = vec![
             VtkArray::new("Idp", VtkData::I32(snap.idp.iter().map(|&i| i as i32).collect())),
             VtkArray::new("Vel", VtkData::F32x3(snap.vel.clone())),
@@ -210,12 +210,12 @@ impl RunOutput {
         let _ = writeln!(s);
         let _ = writeln!(s, "Pos.x [m];Pos.y [m];Pos.z [m];Idp;Vel.x [m/s];Vel.y [m/s];Vel.z [m/s];Rhop [kg/m^3];Press [Pa];Type;");
         for i in 0..snap.idp.len() {
-            let p = snap.pos[i];
+            let p = snap.pos.f32(i);
             let v = snap.vel[i];
             let _ = writeln!(
                 s,
                 "{:15.7E};{:15.7E};{:15.7E};{};{:15.7E};{:15.7E};{:15.7E};{:15.7E};{:15.7E};{};",
-                p[0] as f32, p[1] as f32, p[2] as f32, snap.idp[i], v[0], v[1], v[2], snap.rho[i], tait.press(snap.rho[i]), types[i]
+                p[0], p[1], p[2], snap.idp[i], v[0], v[1], v[2], snap.rho[i], tait.press(snap.rho[i]), types[i]
             );
         }
         let path = self.data.join(format!("PartCsv_{cpart:04}.csv"));

@@ -238,30 +238,51 @@ pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &m
     used
 }
 
-/// Applies `perm` (new -> old) to `v`, using `tmp` as scratch (no allocation once warm), in
-/// parallel: a gather, every element written once. `v` and `tmp` swap their storage.
-pub fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[u32], tmp: &mut Vec<T>) {
-    tmp.clear();
-    let src = &v[..];
-    tmp.par_extend(perm.par_iter().with_min_len(PAR_MIN).map(|&o| src[o as usize]));
-    std::mem::swap(v, tmp);
-}
-
-/// [`permute`] through one scratch buffer of 24-byte elements, viewed as `T`, with a copy
-/// back: one buffer serves arrays of every element type up to 24 bytes, where a typed buffer
-/// per type held 21 to 45 more bytes per particle for the whole run. The copy is a memcpy of
-/// what the gather just wrote, a few percent of the sort.
-pub fn permute_via<T: bytemuck::Pod + Send + Sync>(v: &mut [T], perm: &[u32], buf: &mut Vec<[f64; 3]>) {
-    const { assert!(std::mem::size_of::<T>() <= 24 && 24 % std::mem::size_of::<T>() == 0 && std::mem::align_of::<T>() <= 8) };
+/// Applies `perm` (new -> old) to `v` through a scratch buffer of one 8-byte word per
+/// element, in parallel: a gather per 8 bytes of the element, each written back once its
+/// lane is gathered. An element wider than 8 bytes (positions, velocities, stresses) goes
+/// lane by lane: the gather of a lane reads only that lane, so the others stay as they were
+/// until their turn. One buffer of 8 bytes per particle serves every array, where a whole-element
+/// buffer held 24 (13.5 more bytes per particle for the whole run, issue 17); the price is a
+/// gather per lane instead of one per element, about 1 % of a 3D step.
+pub fn permute_via<T: bytemuck::Pod + Send + Sync>(v: &mut [T], perm: &[u32], buf: &mut Vec<u64>) {
+    const { assert!(std::mem::size_of::<T>() % 4 == 0 || std::mem::size_of::<T>() < 4) };
     let n = v.len();
-    let words = (n * std::mem::size_of::<T>()).div_ceil(24);
-    if buf.len() < words {
-        buf.resize(words, [0.0; 3]);
+    if n == 0 {
+        return;
     }
-    let tmp = &mut bytemuck::cast_slice_mut::<[f64; 3], T>(&mut buf[..words])[..n];
-    let src = &*v;
-    tmp.par_iter_mut().zip(perm.par_iter()).with_min_len(PAR_MIN).for_each(|(d, &o)| *d = src[o as usize]);
-    v.copy_from_slice(tmp);
+    debug_assert_eq!(perm.len(), n);
+    if buf.len() < n {
+        buf.resize(n, 0);
+    }
+    let size = std::mem::size_of::<T>();
+    if size <= 8 && 8 % size == 0 {
+        let tmp = &mut bytemuck::cast_slice_mut::<u64, T>(&mut buf[..n])[..n];
+        let src = &*v;
+        tmp.par_iter_mut().zip(perm.par_iter()).with_min_len(PAR_MIN).for_each(|(d, &o)| *d = src[o as usize]);
+        v.copy_from_slice(tmp);
+        return;
+    }
+    // Lanes of two 4-byte words (the last one alone when the element has an odd count).
+    let w = size / 4;
+    let words: &mut [u32] = bytemuck::cast_slice_mut(v);
+    let tmp = &mut buf[..n];
+    for k in (0..w).step_by(2) {
+        let pair = k + 1 < w;
+        {
+            let src = &*words;
+            tmp.par_iter_mut().zip(perm.par_iter()).with_min_len(PAR_MIN).for_each(|(d, &o)| {
+                let at = o as usize * w + k;
+                *d = if pair { u64::from(src[at]) | u64::from(src[at + 1]) << 32 } else { u64::from(src[at]) };
+            });
+        }
+        words.par_chunks_exact_mut(w).zip(tmp.par_iter()).with_min_len(PAR_MIN).for_each(|(e, &d)| {
+            e[k] = d as u32;
+            if pair {
+                e[k + 1] = (d >> 32) as u32;
+            }
+        });
+    }
 }
 
 /// Elements per task of the sorts' parallel loops (below it a loop stays on one thread).
@@ -291,6 +312,35 @@ mod tests {
     fn lcg(seed: &mut u64) -> f64 {
         *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         ((*seed >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+
+    /// Every element type the sort moves, above and below the parallel threshold: the lane
+    /// by lane permutation gives the whole-element gather's result.
+    #[test]
+    fn permute_via_is_a_gather_for_every_width() {
+        fn gather<T: Copy>(v: &[T], perm: &[u32]) -> Vec<T> {
+            perm.iter().map(|&o| v[o as usize]).collect()
+        }
+        fn one<T: bytemuck::Pod + Send + Sync + PartialEq + std::fmt::Debug>(make: impl Fn(usize) -> T, perm: &[u32], buf: &mut Vec<u64>) {
+            let v: Vec<T> = (0..perm.len()).map(make).collect();
+            let mut w = v.clone();
+            permute_via(&mut w, perm, buf);
+            assert_eq!(w, gather(&v, perm), "{}", std::any::type_name::<T>());
+        }
+        let mut seed = 3u64;
+        for n in [0usize, 1, 7, 3 * PAR_MIN + 5] {
+            let mut perm: Vec<u32> = (0..n as u32).collect();
+            for i in (1..n).rev() {
+                perm.swap(i, (lcg(&mut seed) * (i + 1) as f64) as usize);
+            }
+            let mut buf = Vec::new();
+            one(|i| i as u8, &perm, &mut buf);
+            one(|i| i as u32 * 7, &perm, &mut buf);
+            one(|i| [i as f32, -(i as f32), 0.5 * i as f32], &perm, &mut buf);
+            one(|i| [i as f64 / 3.0, i as f64, -(i as f64)], &perm, &mut buf);
+            one(|i| std::array::from_fn::<f32, 6, _>(|k| i as f32 + 0.25 * k as f32), &perm, &mut buf);
+            assert!(buf.len() <= n.max(1), "{} words of scratch for {n} elements", buf.len());
+        }
     }
 
     fn check(d3: bool) {

@@ -55,6 +55,13 @@ impl Hot {
         let f = [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.rho, &self.irho, &self.press, &self.tens, &self.eta];
         4 * f.iter().map(|v| v.capacity()).sum::<usize>() + 24 * self.tau.capacity() + self.phase.capacity()
     }
+    /// Frees what [`super::build_hot`] fills from the group's own arrays (not the stresses,
+    /// phases and η, which the step's passes write).
+    pub fn release_copies(&mut self) {
+        for v in [&mut self.x, &mut self.y, &mut self.z, &mut self.vx, &mut self.vy, &mut self.vz, &mut self.rho, &mut self.irho, &mut self.press, &mut self.tens] {
+            *v = Vec::new();
+        }
+    }
     pub fn len(&self) -> usize {
         self.x.len()
     }

@@ -41,6 +41,7 @@ use std::time::Instant;
 use anyhow::{bail, Result};
 use rayon::prelude::*;
 
+use crate::io::partdata::PartPos;
 use crate::particles::{BlockKind, ParticleSet};
 use crate::scene::{Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
 use cells::Grid;
@@ -210,8 +211,8 @@ pub(crate) const ROWS: usize = 4096;
 struct Scratch {
     cell: Vec<u32>,
     perm: Vec<u32>,
-    /// The positions' swap partner, and every other array's scratch (`cells::permute_via`).
-    t_f64x3: Vec<[f64; 3]>,
+    /// Every array's scratch for the permutation: one 8-byte word per particle (`cells::permute_via`).
+    buf: Vec<u64>,
 }
 
 /// The multiphase solver's per-scene state: its constants, the instance chosen for the scene,
@@ -539,7 +540,7 @@ enum Undo {
 }
 
 impl Solver {
-    pub fn new(scene: Scene, ps: &ParticleSet) -> Result<Solver> {
+    pub fn new(scene: Scene, ps: ParticleSet) -> Result<Solver> {
         Self::build(scene, ps, true)
     }
 
@@ -547,7 +548,7 @@ impl Solver {
     /// densities are the Part's, also with phases (DualSPHysics resets them to the phase ρ0 there
     /// too, which would throw away the state being restarted), and a Symplectic run takes the
     /// Part's next dt.
-    pub fn resume(scene: Scene, ps: &ParticleSet, time: f64, symplectic_dt_pre: Option<f64>) -> Result<Solver> {
+    pub fn resume(scene: Scene, ps: ParticleSet, time: f64, symplectic_dt_pre: Option<f64>) -> Result<Solver> {
         let mut s = Self::build(scene, ps, false)?;
         s.time = time;
         if let Some(m) = &mut s.moving {
@@ -563,7 +564,7 @@ impl Solver {
         Ok(s)
     }
 
-    fn build(scene: Scene, ps: &ParticleSet, fresh: bool) -> Result<Solver> {
+    fn build(scene: Scene, ps: ParticleSet, fresh: bool) -> Result<Solver> {
         let d3 = scene.dim == Dim::D3;
         let h = scene.h;
         let grid = Grid::new(scene.domain_min, scene.domain_max, 2.0 * h, d3);
@@ -615,7 +616,7 @@ impl Solver {
             rho_floor: 0.0,
         };
         let mp = scene.multiphase.as_ref();
-        let mut fluid = Group::from_set(ps, |k| k == BlockKind::Fluid, mp.map(|m| &m.block_phase[..]));
+        let mut fluid = Group::from_set(&ps, |k| k == BlockKind::Fluid, mp.map(|m| &m.block_phase[..]));
         // <special><initialize>: JSph::RunInitialize skips it on a restart.
         if fresh {
             for iv in &scene.init_velocity {
@@ -665,7 +666,10 @@ impl Solver {
         if scene.shifting.mode != ShiftMode::None {
             fluid.shift = vec![[0.0; 4]; fluid.len()];
         }
-        let bound = Group::from_set(ps, |k| k != BlockKind::Fluid, None);
+        let bound = Group::from_set(&ps, |k| k != BlockKind::Fluid, None);
+        // The case's copy goes before the sorts and hot copies are made: with it the start
+        // was the run's peak (46 bytes per particle over the solver's arrays).
+        drop(ps);
         for g in [&fluid, &bound] {
             for (i, p) in g.pos.iter().enumerate() {
                 if limits.motive(*p, [0.0; 3], [0.0; 3], scene.rho0 as f32) != 0 {
@@ -1072,7 +1076,7 @@ impl Solver {
             ("SPS stresses, phases", both(&|g| cap(&g.tau) + cap(&g.grad) + cap(&g.phase))),
             ("hot f32 copy", both(&|g| g.hot.bytes())),
             ("cell tables", both(&|g| cap(&g.begin)) + cap(&sc.cell) + cap(&sc.perm)),
-            ("sort scratch", cap(&sc.t_f64x3)),
+            ("sort scratch", cap(&sc.buf)),
             ("periodic copies", self.ghosts.fluid.bytes() + self.ghosts.bound.bytes()),
         ];
         if let Some(n) = &self.nn {
@@ -1086,13 +1090,39 @@ impl Solver {
         self.memory().iter().map(|e| e.1).sum()
     }
 
+    /// Runs `f` (the output of a Part) with the buffers that every step rebuilds handed back to
+    /// the allocator: the sort's scratch, the multiphase pair lists and, where the Part's
+    /// rheology fields do not read it, the fluid's hot copy. The Part's and the state's copies
+    /// of the particles then take their place instead of adding to the run's peak memory
+    /// (issue 17: 227 against DualSPHysics' 176 bytes per particle at 872k particles, the
+    /// difference being the output copies). The hot copy is rebuilt from the same arrays
+    /// afterwards, so the next step sees what it would have seen.
+    pub fn with_output_room<R>(&mut self, f: impl FnOnce(&Solver) -> R) -> R {
+        self.scratch.buf = Vec::new();
+        let hot = self.nn.is_none();
+        if let Some(nn) = &mut self.nn {
+            nn.buffers.pairs = multiphase::PairList::default();
+        }
+        if hot {
+            self.fluid.hot.release_copies();
+        }
+        let r = f(self);
+        if hot {
+            let taits = self.nn.as_ref().map_or(&[][..], |n| &n.taits[..]);
+            build_hot(&self.search, &self.tait, taits, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, false);
+        }
+        r
+    }
+
     /// Excluded particles since the last call.
     pub fn take_out(&mut self) -> Vec<OutParticle> {
         std::mem::take(&mut self.out_pending)
     }
 
-    /// The current particles in id order (for output): ids, positions, velocities, densities.
-    pub fn snapshot(&self) -> Snapshot {
+    /// The current particles in id order (for output): ids, positions (in double precision
+    /// when `pos_double`, else built in single precision: a Part's copy at 32, not 44, bytes
+    /// per particle), velocities, densities.
+    pub fn snapshot(&self, pos_double: bool) -> Snapshot {
         let n = self.np();
         // Where each id is (index·2 + 1 for a boundary particle), by id: 4 bytes per id of the
         // case and one pass, where a sorted list of (id, group, index) took 16 and a sort.
@@ -1114,7 +1144,8 @@ impl Solver {
             };
             f(&nn.consts, self.tc.h, &self.search, &self.fluid, &self.bound, &self.ghosts)
         });
-        let mut s = Snapshot { idp: Vec::with_capacity(n), pos: Vec::with_capacity(n), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
+        let (mut pos64, mut pos32) = (Vec::with_capacity(if pos_double { n } else { 0 }), Vec::with_capacity(if pos_double { 0 } else { n }));
+        let mut s = Snapshot { idp: Vec::with_capacity(n), pos: PartPos::Single(Vec::new()), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
         if fields.is_some() {
             s.nn = Some(NnSnapshot { visc_eff: Vec::with_capacity(n), shear_rate: Vec::with_capacity(n), stress: Vec::with_capacity(n) });
         }
@@ -1123,7 +1154,11 @@ impl Solver {
             let id = id as u32;
             let g = if b { &self.bound } else { &self.fluid };
             s.idp.push(id);
-            s.pos.push(g.pos[i]);
+            if pos_double {
+                pos64.push(g.pos[i]);
+            } else {
+                pos32.push(g.pos[i].map(|c| c as f32));
+            }
             s.vel.push(g.vel[i]);
             s.rho.push(g.rho[i]);
             if let (Some(f), Some(nn)) = (&fields, s.nn.as_mut()) {
@@ -1133,6 +1168,7 @@ impl Solver {
                 nn.stress.push(v(&f[2]));
             }
         }
+        s.pos = if pos_double { PartPos::Double(pos64) } else { PartPos::Single(pos32) };
         s
     }
 }
@@ -1162,10 +1198,10 @@ impl NnSnapshot {
 }
 
 /// Particles in id order.
-#[derive(Debug, Default, Clone)]
+#[derive(Debug, Clone)]
 pub struct Snapshot {
     pub idp: Vec<u32>,
-    pub pos: Vec<[f64; 3]>,
+    pub pos: PartPos,
     pub vel: Vec<[f32; 3]>,
     pub rho: Vec<f32>,
     /// Multiphase runs only.
@@ -1180,11 +1216,9 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     s.cell.par_extend(g.pos.par_iter().zip(&g.motive).with_min_len(cells::PAR_MIN).map(|(&p, &m)| if m != 0 { nc as u32 } else { grid.index(grid.coords(p)) as u32 }));
     g.cells_used = cells::counting_sort(&s.cell, nc, &mut g.begin, &mut s.perm);
     let keep = g.begin[nc] as usize;
-    cells::permute(&mut g.pos, &s.perm, &mut s.t_f64x3);
-    if !g.pos_m.is_empty() {
-        cells::permute(&mut g.pos_m, &s.perm, &mut s.t_f64x3);
-    }
-    let buf = &mut s.t_f64x3;
+    let buf = &mut s.buf;
+    cells::permute_via(&mut g.pos, &s.perm, buf);
+    cells::permute_via(&mut g.pos_m, &s.perm, buf);
     cells::permute_via(&mut g.idp, &s.perm, buf);
     cells::permute_via(&mut g.vel, &s.perm, buf);
     cells::permute_via(&mut g.rho, &s.perm, buf);

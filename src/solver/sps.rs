@@ -210,7 +210,7 @@ mod tests {
         let scene = Scene::new(&input.case, &input.constants, &input.particles, &Overrides::default()).expect("scene accepts ViscoTreatment 2");
         assert!(matches!(scene.visco, Viscosity::LaminarSps { .. }), "{:?}", scene.visco);
         let g = -scene.gravity[2];
-        let mut s = Solver::new(scene, &input.particles).expect("solver");
+        let mut s = Solver::new(scene, input.particles.clone()).expect("solver");
         let nf = s.fluid.len();
         assert_eq!(s.fluid.tau.len(), nf);
         while s.time < 0.5 {
