@@ -349,13 +349,33 @@ impl Contrib {
     }
 }
 
-/// `f` in a real slot, +0 in padding, by a bit mask rather than a branch: with a branch
-/// (`if s < n { fac(rr2) } else { 0.0 }`) LLVM keeps AVX2 slot loops scalar (AVX-512's
-/// masked arithmetic hid this). Padding slots sit at r² = (2h)², where the kernel factor is
-/// finite, so the mask gives exactly the 0 the branch gave.
+/// All-ones words, then zeros: the window [`real_mask`] reads.
+static REAL_MASK: [u32; 2 * BATCH] = {
+    let mut m = [0u32; 2 * BATCH];
+    let mut i = 0;
+    while i < BATCH {
+        m[i] = u32::MAX;
+        i += 1;
+    }
+    m
+};
+
+/// The masks of slots 0..np when n of them are real: all ones for a real slot, 0 for padding.
+/// Read from memory, not computed as `s < n`: from the comparison LLVM rebuilt a select and,
+/// where the kernel factor divides (the cubic's `/ r`), sank the division into a branch,
+/// which kept the cubic's 3D slot loop scalar on AVX2 (issue 17: 2.05 against 0.69 µs per
+/// particle-step with Wendland on the 3D dam break).
 #[inline(always)]
-pub fn real_only(f: f32, s: usize, n: usize) -> f32 {
-    f32::from_bits(f.to_bits() & 0u32.wrapping_sub((s < n) as u32))
+pub fn real_mask(n: usize, np: usize) -> &'static [u32] {
+    &REAL_MASK[BATCH - n..BATCH - n + np]
+}
+
+/// `f` in a real slot, +0 in padding (`m` from [`real_mask`]), by a bit mask rather than a
+/// branch. Padding slots sit at r² = (2h)², where the kernel factor is finite, so the mask
+/// gives exactly the 0 a branch would.
+#[inline(always)]
+pub fn real_only(f: f32, m: u32) -> f32 {
+    f32::from_bits(f.to_bits() & m)
 }
 
 /// Σ x over slots 0..np (np a multiple of LANES), in lanes added in a fixed tree.

@@ -10,7 +10,7 @@
 use rayon::prelude::*;
 
 use super::isa::Isa;
-use super::batch::{lane_max, lane_sum, real_only, Batch, Contrib, BATCH, BLOCK};
+use super::batch::{lane_max, lane_sum, real_mask, real_only, Batch, Contrib, BATCH, BLOCK};
 use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
 use super::kernel::Kernel;
@@ -230,10 +230,11 @@ fn physics<const D3: bool, const BOUND: bool, K: Kernel, V: ViscoTerm, D: DdtTer
     }
     let bb = &*b;
     let (mass, visco) = if BOUND { (pc.mass_bound, pc.visco_bound) } else { (pc.mass_fluid, pc.visco_fluid) };
+    let rm = real_mask(n, np);
     for k in 0..np {
         let (dx, dz, rr2) = (bb.s.dx[k], bb.s.dz[k], bb.s.rr2[k]);
         let dy = if D3 { bb.s.dy[k] } else { 0.0 };
-        let fac = real_only(t.kernel.fac(rr2), k, n);
+        let fac = real_only(t.kernel.fac(rr2), rm[k]);
         let fr = [fac * dx, fac * dy, fac * dz];
         let (rho_b, irho_b) = (bb.rho[k], bb.irho[k]);
         let irr = 1.0 / (rr2 + pc.eta2);

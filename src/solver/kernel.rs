@@ -110,23 +110,19 @@ impl Kernel for Cubic {
     #[inline(always)]
     fn w(&self, r: f32) -> f32 {
         let q = r * self.inv_h;
-        if q > 1.0 {
-            let w = 2.0 - q;
-            self.a24 * w * w * w
-        } else {
-            self.a2 * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
-        }
+        let w = 2.0 - q;
+        let outer = self.a24 * w * w * w;
+        let inner = self.a2 * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        pick(q > 1.0, outer, inner)
     }
     #[inline(always)]
     fn fac(&self, rr2: f32) -> f32 {
         let r = rr2.sqrt();
         let q = r * self.inv_h;
-        // Both branches are computed and one is selected (no jump), so the pair loop
-        // vectorises.
         let w = 2.0 - q;
         let outer = self.c2 * w * w;
         let inner = self.c1 * q + self.d1 * q * q;
-        (if q > 1.0 { outer } else { inner }) / r
+        pick(q > 1.0, outer, inner) / r
     }
     #[inline(always)]
     fn tensil_f(&self, rr2: f32) -> f32 {
@@ -134,6 +130,17 @@ impl Kernel for Cubic {
         let f2 = f * f;
         f2 * f2
     }
+}
+
+/// `a` if `c`, else `b` (both finite), by arithmetic: a·1 + b·0 is a exactly (up to the sign
+/// of a zero). An `if` or a bit-mask select here LLVM turned into a jump around the pieces,
+/// which kept the cubic kernel's slot loops scalar on AVX2 (the 3D dam break at 2.05 against
+/// 0.69 µs per particle-step with Wendland, issue 17); multiplication by the comparison's 0
+/// or 1 it may not fold back without fast-math.
+#[inline(always)]
+fn pick(c: bool, a: f32, b: f32) -> f32 {
+    let m = c as u32 as f32;
+    a * m + b * (1.0 - m)
 }
 
 /// The tensile term of one particle: R = 0.01·P/ρ² if P > 0, −0.2·P/ρ² otherwise.

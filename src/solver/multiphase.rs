@@ -28,7 +28,7 @@
 
 use rayon::prelude::*;
 
-use super::batch::{lane_max, lane_sum, real_only, Batch, Contrib, BATCH, BLOCK};
+use super::batch::{lane_max, lane_sum, real_mask, real_only, Batch, Contrib, BATCH, BLOCK};
 use super::isa::Isa;
 use super::cells::{Grid, Spans};
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
@@ -563,11 +563,12 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
         let last_skip = if SPH { w.gather::<D3, BOUND, false, K>(nc, me, g) } else { w.gather::<D3, BOUND, true, K>(nc, me, g) };
         let np = w.b.padded().min(BATCH);
         // The terms that do not need η, branch-free over the slots (padding gives F = 0).
+        let rm = real_mask(n, np);
         for s in 0..np {
             let b = &w.b;
             let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
             let dy = if D3 { b.s.dy[s] } else { 0.0 };
-            let fac = real_only(k.fac(rr2), s, n);
+            let fac = real_only(k.fac(rr2), rm[s]);
             let fr = [fac * dx, fac * dy, fac * dz];
             let (mass, irho_b) = (w.mass[s], b.irho[s]);
             let irr = 1.0 / (rr2 + nc.eta2);
@@ -834,11 +835,12 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
                 }
             }
         }
+        let rm = real_mask(n, np);
         for s in 0..np {
             let b = &w.b;
             let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
             let dy = if D3 { b.s.dy[s] } else { 0.0 };
-            let fac = real_only(k.fac(rr2), s, n);
+            let fac = real_only(k.fac(rr2), rm[s]);
             let fr = [fac * dx, fac * dy, fac * dz];
             let (mass, irho_b) = (w.mass[s], b.irho[s]);
             let mut a = [0.0f32; 3];
