@@ -238,26 +238,44 @@ pub fn counting_sort(cell: &[u32], ncells: usize, begin: &mut Vec<u32>, perm: &m
     used
 }
 
-/// Applies `perm` (new -> old) to `v` through a scratch buffer of one 8-byte word per
-/// element, in parallel: a gather per 8 bytes of the element, each written back once its
-/// lane is gathered. An element wider than 8 bytes (positions, velocities, stresses) goes
-/// lane by lane: the gather of a lane reads only that lane, so the others stay as they were
-/// until their turn. One buffer of 8 bytes per particle serves every array, where a whole-element
-/// buffer held 24 (13.5 more bytes per particle for the whole run, issue 17); the price is a
-/// gather per lane instead of one per element, about 1 % of a 3D step.
+/// Scratch words (8 bytes) [`permute_via`] is given for a group of `n` particles: a whole
+/// 24-byte element per particle while that is at most [`WHOLE_MAX_BYTES`], one word beyond.
+pub fn scratch_words(n: usize) -> usize {
+    if n * 24 <= WHOLE_MAX_BYTES {
+        3 * n
+    } else {
+        n
+    }
+}
+
+/// Largest scratch for whole elements: below it the sort's memory is a few MiB at most, and a
+/// gather per element is cheaper than one per lane (each lane costs two parallel passes: on
+/// the 2D dam break, 21,001 particles, lanes made the step 9 % slower).
+pub const WHOLE_MAX_BYTES: usize = 8 << 20;
+
+/// Applies `perm` (new -> old) to `v` through the scratch `buf`, in parallel. If `buf` holds
+/// whole elements (see [`scratch_words`]), one gather into it and a copy back; otherwise a
+/// gather per 8 bytes of the element, each written back once its lane is gathered: the
+/// gather of a lane reads only that lane, so the others stay as they were until their turn.
+/// There one word per particle serves every array where a whole-element buffer held 24 bytes
+/// (13.5 bytes per particle less for the whole run at 872k particles, issue 17); the price is
+/// a gather per lane, about 1 % of a 3D step at that size.
 pub fn permute_via<T: bytemuck::Pod + Send + Sync>(v: &mut [T], perm: &[u32], buf: &mut Vec<u64>) {
     const { assert!(std::mem::size_of::<T>() % 4 == 0 || std::mem::size_of::<T>() < 4) };
+    const { assert!(std::mem::align_of::<T>() <= 8) };
     let n = v.len();
     if n == 0 {
         return;
     }
     debug_assert_eq!(perm.len(), n);
+    let size = std::mem::size_of::<T>();
+    let whole = (n * size).div_ceil(8);
     if buf.len() < n {
         buf.resize(n, 0);
     }
-    let size = std::mem::size_of::<T>();
-    if size <= 8 && 8 % size == 0 {
-        let tmp = &mut bytemuck::cast_slice_mut::<u64, T>(&mut buf[..n])[..n];
+    if size <= 8 || buf.len() >= whole {
+        let bytes: &mut [u8] = bytemuck::cast_slice_mut(&mut buf[..whole]);
+        let tmp: &mut [T] = bytemuck::cast_slice_mut(&mut bytes[..n * size]);
         let src = &*v;
         tmp.par_iter_mut().zip(perm.par_iter()).with_min_len(PAR_MIN).for_each(|(d, &o)| *d = src[o as usize]);
         v.copy_from_slice(tmp);
@@ -333,13 +351,15 @@ mod tests {
             for i in (1..n).rev() {
                 perm.swap(i, (lcg(&mut seed) * (i + 1) as f64) as usize);
             }
-            let mut buf = Vec::new();
-            one(|i| i as u8, &perm, &mut buf);
-            one(|i| i as u32 * 7, &perm, &mut buf);
-            one(|i| [i as f32, -(i as f32), 0.5 * i as f32], &perm, &mut buf);
-            one(|i| [i as f64 / 3.0, i as f64, -(i as f64)], &perm, &mut buf);
-            one(|i| std::array::from_fn::<f32, 6, _>(|k| i as f32 + 0.25 * k as f32), &perm, &mut buf);
-            assert!(buf.len() <= n.max(1), "{} words of scratch for {n} elements", buf.len());
+            // An empty buffer (grown to a word per element: lane by lane) and whole elements.
+            for mut buf in [Vec::new(), vec![0u64; scratch_words(n).max(3 * n)]] {
+                one(|i| i as u8, &perm, &mut buf);
+                one(|i| i as u32 * 7, &perm, &mut buf);
+                one(|i| [i as f32, -(i as f32), 0.5 * i as f32], &perm, &mut buf);
+                one(|i| [i as f64 / 3.0, i as f64, -(i as f64)], &perm, &mut buf);
+                one(|i| std::array::from_fn::<f32, 6, _>(|k| i as f32 + 0.25 * k as f32), &perm, &mut buf);
+                assert!(buf.len() <= (3 * n).max(1), "{} words of scratch for {n} elements", buf.len());
+            }
         }
     }
 

@@ -211,7 +211,7 @@ pub(crate) const ROWS: usize = 4096;
 struct Scratch {
     cell: Vec<u32>,
     perm: Vec<u32>,
-    /// Every array's scratch for the permutation: one 8-byte word per particle (`cells::permute_via`).
+    /// Every array's scratch for the permutation (`cells::permute_via`, `cells::scratch_words`).
     buf: Vec<u64>,
 }
 
@@ -1216,6 +1216,10 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     s.cell.par_extend(g.pos.par_iter().zip(&g.motive).with_min_len(cells::PAR_MIN).map(|(&p, &m)| if m != 0 { nc as u32 } else { grid.index(grid.coords(p)) as u32 }));
     g.cells_used = cells::counting_sort(&s.cell, nc, &mut g.begin, &mut s.perm);
     let keep = g.begin[nc] as usize;
+    let words = cells::scratch_words(g.len());
+    if s.buf.len() < words {
+        s.buf.resize(words, 0);
+    }
     let buf = &mut s.buf;
     cells::permute_via(&mut g.pos, &s.perm, buf);
     cells::permute_via(&mut g.pos_m, &s.perm, buf);
