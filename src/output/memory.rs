@@ -28,7 +28,7 @@ pub fn peak_rss() -> Option<u64> {
 pub fn report(arrays: &[(&str, usize)], np: u64, peak: Option<u64>) -> Vec<String> {
     let per = |b: u64| if np > 0 { b as f64 / np as f64 } else { 0.0 };
     let mib = |b: u64| b as f64 / 1048576.0;
-    let mut l = vec![format!("Memory by array ({} particles at the start; capacity held at the end):", kint(np))];
+    let mut l = vec![format!("Memory by array ({} particles at the start; capacity held at the last Part):", kint(np))];
     for &(name, b) in arrays.iter().filter(|e| e.1 > 0) {
         l.push(format!("  {name:.<38}: {:>9.2} MiB {:>7.1} B/particle", mib(b as u64), per(b as u64)));
     }

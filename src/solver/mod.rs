@@ -1093,10 +1093,9 @@ impl Solver {
     /// Runs `f` (the output of a Part) with the buffers that every step rebuilds handed back to
     /// the allocator: the sort's scratch, the multiphase pair lists and, where the Part's
     /// rheology fields do not read it, the fluid's hot copy. The Part's and the state's copies
-    /// of the particles then take their place instead of adding to the run's peak memory
-    /// (issue 17: 227 against DualSPHysics' 176 bytes per particle at 872k particles, the
-    /// difference being the output copies). The hot copy is rebuilt from the same arrays
-    /// afterwards, so the next step sees what it would have seen.
+    /// of the particles (36 to 44 bytes per particle while they last) then take their place
+    /// instead of adding to the run's peak memory. The hot copy is rebuilt from the same
+    /// arrays afterwards, so the next step sees what it would have seen.
     pub fn with_output_room<R>(&mut self, f: impl FnOnce(&Solver) -> R) -> R {
         self.scratch.buf = Vec::new();
         let hot = self.nn.is_none();
