@@ -20,18 +20,18 @@ pub const DEFAULT_MAX_PARTICLES: u64 = 50_000_000;
 pub const GENCASE_BYTES_PER_PARTICLE: u64 = 150;
 
 /// Bytes per particle of a run, measured on this project's cases (Run.out's memory report and
-/// the peak resident size, session 14): the 3D dam break at 871,855 particles peaks at 227
-/// B/particle; the Lituya section with two phases at 58,167 particles holds 381 B/particle of
-/// arrays, 155 of them the neighbour lists of the SPH velocity gradients, which in 3D hold
-/// about five times the neighbours. The case's particle set (46 B) lives beside the solver
-/// while it is built.
+/// the peak resident size less the process's 15.6 MiB floor, session 15): the 3D dam break
+/// peaks at 153 B/particle at 871,855 particles and 163 at 224,353 (where the sort keeps
+/// whole elements in its scratch); the Lituya section with two phases at 58,167 particles
+/// holds 381 B/particle of arrays, 155 of them the neighbour lists of the SPH velocity
+/// gradients, which in 3D hold about five times the neighbours. The case's particle set is
+/// dropped before the solver sorts, so the start stays below the steady state.
 pub fn run_bytes_per_particle(d3: bool, multiphase: bool) -> u64 {
-    let solver = match (multiphase, d3) {
-        (false, _) => 230,
+    match (multiphase, d3) {
+        (false, _) => 175,
         (true, false) => 420,
         (true, true) => 1100,
-    };
-    46 + solver
+    }
 }
 
 /// [`run_bytes_per_particle`] of `case`: 3D unless its definition or GenCase output says 2D,
