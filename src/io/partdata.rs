@@ -72,8 +72,28 @@ pub enum PartPos {
 }
 
 impl PartPos {
-    pub fn single(p: &[[f64; 3]]) -> PartPos {
-        PartPos::Single(p.iter().map(|p| p.map(|c| c as f32)).collect())
+    /// `p` as the file holds it: kept in double precision when `double`, else rounded.
+    pub fn of(p: Vec<[f64; 3]>, double: bool) -> PartPos {
+        if double {
+            PartPos::Double(p)
+        } else {
+            PartPos::Single(p.iter().map(|p| p.map(|c| c as f32)).collect())
+        }
+    }
+    /// Empty, with room for `n` positions in the precision `double` selects.
+    pub fn with_capacity(n: usize, double: bool) -> PartPos {
+        if double {
+            PartPos::Double(Vec::with_capacity(n))
+        } else {
+            PartPos::Single(Vec::with_capacity(n))
+        }
+    }
+    /// Appends `p` in this list's precision.
+    pub fn push(&mut self, p: [f64; 3]) {
+        match self {
+            PartPos::Single(v) => v.push(p.map(|c| c as f32)),
+            PartPos::Double(v) => v.push(p),
+        }
     }
     pub fn len(&self) -> usize {
         match self {
@@ -213,8 +233,8 @@ impl PartData {
     /// Npok, Nout, Step, RunTime, DomainMin, DomainMax, the extra values, and arrays Idp, Pos|Posd, Vel,
     /// Rhop, extra arrays. `pos_double` selects `Posd` (GenCase, SavePosDouble=1) over `Pos` (solver default).
     pub fn into_item(mut self, pos_double: bool) -> Result<Item> {
-        let pos = std::mem::take(&mut self.pos);
-        self.into_item_with(if pos_double { PartPos::Double(pos) } else { PartPos::single(&pos) })
+        let pos = PartPos::of(std::mem::take(&mut self.pos), pos_double);
+        self.into_item_with(pos)
     }
 
     /// [`PartData::into_item`] with the positions given apart (`self.pos` is not read): the
@@ -270,8 +290,8 @@ impl PartData {
 
 /// Writes a `JPartDataBi4` file (Case.bi4 layout with `pos_double`, Part_NNNN.bi4 layout without), atomically.
 pub fn write_part(path: impl AsRef<Path>, mut part: PartData, pos_double: bool) -> Result<()> {
-    let pos = std::mem::take(&mut part.pos);
-    write_part_with(path, part, if pos_double { PartPos::Double(pos) } else { PartPos::single(&pos) })
+    let pos = PartPos::of(std::mem::take(&mut part.pos), pos_double);
+    write_part_with(path, part, pos)
 }
 
 /// [`write_part`] with the positions given apart, in the precision they are written in.

@@ -1107,8 +1107,8 @@ impl Solver {
         }
         let r = f(self);
         if hot {
-            let taits = self.nn.as_ref().map_or(&[][..], |n| &n.taits[..]);
-            build_hot(&self.search, &self.tait, taits, &mut self.fluid, self.scene.kernel == KernelKind::Cubic, false);
+            // Single phase (`hot` only then): the scene's one EOS.
+            build_hot(&self.search, &self.tait, &[], &mut self.fluid, self.scene.kernel == KernelKind::Cubic, false);
         }
         r
     }
@@ -1143,8 +1143,7 @@ impl Solver {
             };
             f(&nn.consts, self.tc.h, &self.search, &self.fluid, &self.bound, &self.ghosts)
         });
-        let (mut pos64, mut pos32) = (Vec::with_capacity(if pos_double { n } else { 0 }), Vec::with_capacity(if pos_double { 0 } else { n }));
-        let mut s = Snapshot { idp: Vec::with_capacity(n), pos: PartPos::Single(Vec::new()), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
+        let mut s = Snapshot { idp: Vec::with_capacity(n), pos: PartPos::with_capacity(n, pos_double), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
         if fields.is_some() {
             s.nn = Some(NnSnapshot { visc_eff: Vec::with_capacity(n), shear_rate: Vec::with_capacity(n), stress: Vec::with_capacity(n) });
         }
@@ -1153,11 +1152,7 @@ impl Solver {
             let id = id as u32;
             let g = if b { &self.bound } else { &self.fluid };
             s.idp.push(id);
-            if pos_double {
-                pos64.push(g.pos[i]);
-            } else {
-                pos32.push(g.pos[i].map(|c| c as f32));
-            }
+            s.pos.push(g.pos[i]);
             s.vel.push(g.vel[i]);
             s.rho.push(g.rho[i]);
             if let (Some(f), Some(nn)) = (&fields, s.nn.as_mut()) {
@@ -1167,7 +1162,6 @@ impl Solver {
                 nn.stress.push(v(&f[2]));
             }
         }
-        s.pos = if pos_double { PartPos::Double(pos64) } else { PartPos::Single(pos32) };
         s
     }
 }
