@@ -74,7 +74,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
         return;
     };
     let t0 = std::time::Instant::now();
-    let (s, init) = run(None, 1.0);
+    let (mut s, init) = run(None, 1.0);
     let snap = s.snapshot(true);
     let nfluid = s.fluid.len();
     println!("t = {:.4} s after {} steps ({:.1} s wall), {} fluid particles of {}", s.time, s.nstep, t0.elapsed().as_secs_f64(), nfluid, init.len());
@@ -161,7 +161,7 @@ fn poiseuille_newtonian_matches_analytic_at_1s() {
 
 #[test]
 fn periodic_channel_at_rest_stays_at_rest() {
-    let (s, init) = run(Some(0.0), 0.5);
+    let (mut s, init) = run(Some(0.0), 0.5);
     let snap = s.snapshot(true);
     let vmax = snap.vel.iter().map(|v| (v[0] * v[0] + v[2] * v[2]).sqrt()).fold(0.0f32, f32::max);
     println!("rest channel: t={:.3} s, {} steps, {} fluid of {}, max |v| = {vmax:.3e} m/s", s.time, s.nstep, s.fluid.len(), init.len());

@@ -15,6 +15,7 @@ use super::cells::{Grid, Spans};
 use super::ddt::DdtTerm;
 use super::kernel::Kernel;
 use super::periodic::Ghosts;
+use super::packed::{Layout, Rec};
 use super::shifting::{self, ShiftTerm};
 use super::sps::{self, Sym};
 use super::viscosity::ViscoTerm;
@@ -47,13 +48,17 @@ pub struct Hot {
     /// Multiphase only (fluid group): phase index, and on the SPH path η of this interaction.
     pub phase: Vec<u8>,
     pub eta: Vec<f32>,
+    /// 2D multiphase only: the packed neighbour records of the pass running, and which
+    /// pass's they are ([`super::packed`]).
+    pub rec: Vec<Rec>,
+    pub rec_layout: Layout,
 }
 
 impl Hot {
     /// Bytes held (capacity), for the memory report.
     pub fn bytes(&self) -> usize {
         let f = [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.rho, &self.irho, &self.press, &self.tens, &self.eta];
-        4 * f.iter().map(|v| v.capacity()).sum::<usize>() + 24 * self.tau.capacity() + self.phase.capacity()
+        4 * f.iter().map(|v| v.capacity()).sum::<usize>() + 24 * self.tau.capacity() + self.phase.capacity() + std::mem::size_of::<Rec>() * self.rec.capacity()
     }
     /// Frees what [`super::build_hot`] fills from the group's own arrays (not the stresses,
     /// phases and η, which the step's passes write).

@@ -23,6 +23,7 @@ pub mod isa;
 pub mod kernel;
 pub mod moving;
 pub mod multiphase;
+pub mod packed;
 pub mod periodic;
 pub mod rheology;
 pub mod shifting;
@@ -370,6 +371,7 @@ fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: 
         grad.clear();
         grad.resize(n, [0.0; 6]);
     }
+    multiphase::pack_pass1::<D3>(nc, &mut fl.hot, &mut bd.hot, gh);
     let out = Pass1Out { ace: &mut fl.ace, ar: &mut fl.ar, shift: &mut fl.shift, grad: if SPH { &mut grad[..] } else { &mut [] } };
     let mut c = multiphase::pass1::<I, D3, SPH, CONSTEQ, K>(&k, nc, grid, &fl.hot, &fl.begin, &bd.hot, &bd.begin, gh, out, if SPH { Some(&mut *pairs) } else { None });
     if SPH {
@@ -381,6 +383,7 @@ fn nn_interact<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: 
         if !gh.fluid.hot.is_empty() {
             gh.fluid.refresh_eta_tau(&fl.hot);
         }
+        multiphase::pack_pass2::<D3>(&mut fl.hot, &mut bd.hot, gh);
         multiphase::pass2::<I, D3, CONSTEQ, K>(&k, nc, &fl.hot, &bd.hot, gh, pairs, &mut fl.ace);
     }
     // The wall's continuity is the Newtonian one; DualSPHysics uses MassFluid there for
@@ -423,8 +426,10 @@ fn nn_pick(s: &Scene, g: VelGrad, v: NnVisco) -> NnInteractFn {
 }
 
 /// Velocity-gradient diagnostics of the multiphase run (one SPH gradient per particle), for
-/// the Part files: η, the shear rate γ̇ = sqrt(2 D:D) and the shear stress ρ·η·γ̇.
-fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: &Group, bd: &Group, gh: &GhostGroups) -> [Vec<f32>; 3] {
+/// the Part files: η, the shear rate γ̇ = sqrt(2 D:D) and the shear stress ρ·η·γ̇. Leaves
+/// pass 1's records in the groups (the next interaction packs its own).
+fn nn_fields<const D3: bool, K: Kernel>(nc: &NnConsts, h: f64, grid: &Grid, fl: &mut Group, bd: &mut Group, gh: &mut GhostGroups) -> [Vec<f32>; 3] {
+    multiphase::pack_pass1::<D3>(nc, &mut fl.hot, &mut bd.hot, gh);
     let k = K::new(h, D3);
     let n = fl.len();
     let (mut ace, mut ar, mut sh, mut grad) = (vec![[0.0f32; 3]; n], vec![0.0f32; n], vec![[0.0f32; 4]; if nc.shift == ShiftMode::None { 0 } else { n }], vec![[0.0f32; 6]; n]);
@@ -1096,7 +1101,7 @@ impl Solver {
     /// of the particles (36 to 44 bytes per particle while they last) then take their place
     /// instead of adding to the run's peak memory. The hot copy is rebuilt from the same
     /// arrays afterwards, so the next step sees what it would have seen.
-    pub fn with_output_room<R>(&mut self, f: impl FnOnce(&Solver) -> R) -> R {
+    pub fn with_output_room<R>(&mut self, f: impl FnOnce(&mut Solver) -> R) -> R {
         self.scratch.buf = Vec::new();
         let hot = self.nn.is_none();
         if let Some(nn) = &mut self.nn {
@@ -1121,7 +1126,7 @@ impl Solver {
     /// The current particles in id order (for output): ids, positions (in double precision
     /// when `pos_double`, else built in single precision: a Part's copy at 32, not 44, bytes
     /// per particle), velocities, densities.
-    pub fn snapshot(&self, pos_double: bool) -> Snapshot {
+    pub fn snapshot(&mut self, pos_double: bool) -> Snapshot {
         let n = self.np();
         // Where each id is (index·2 + 1 for a boundary particle), by id: 4 bytes per id of the
         // case and one pass, where a sorted list of (id, group, index) took 16 and a sort.
@@ -1141,7 +1146,7 @@ impl Solver {
                 (true, KernelKind::Wendland) => nn_fields::<true, Wendland>,
                 (true, KernelKind::Cubic) => nn_fields::<true, Cubic>,
             };
-            f(&nn.consts, self.tc.h, &self.search, &self.fluid, &self.bound, &self.ghosts)
+            f(&nn.consts, self.tc.h, &self.search, &mut self.fluid, &mut self.bound, &mut self.ghosts)
         });
         let mut s = Snapshot { idp: Vec::with_capacity(n), pos: PartPos::with_capacity(n, pos_double), vel: Vec::with_capacity(n), rho: Vec::with_capacity(n), nn: None };
         if fields.is_some() {

@@ -26,6 +26,8 @@
 //! the power law) pick one of a few small slot loops per batch, which keeps the number of
 //! instances of the big loop at 16 per pass.
 
+use std::marker::PhantomData;
+
 use rayon::prelude::*;
 
 use super::batch::{lane_max, lane_sum, real_mask, real_only, Batch, Contrib, BATCH, BLOCK};
@@ -34,6 +36,7 @@ use super::cells::{Grid, Spans};
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
 use super::forces::{Counts, GhostGroups, Hot, CHUNK};
 use super::kernel::Kernel;
+use super::packed::{self, Layout};
 use super::rheology::{self, Hbp32};
 use super::shifting;
 use super::sps::Sym;
@@ -186,6 +189,8 @@ struct Work {
     hty: [f32; BATCH],
     hm: [f32; BATCH],
     hn: [f32; BATCH],
+    /// 2D pass 1: the neighbour's phase index as f32 (its record's, [`packed`]).
+    phf: [f32; BATCH],
     /// FDA pass 1: η of the pair, and |D| or γ̇ it is taken at; pass 2: η_b.
     eta: [f32; BATCH],
     dmag: [f32; BATCH],
@@ -265,51 +270,80 @@ impl Work {
     /// Boxed: about 45 KB, too much for a rayon worker's stack frame.
     fn new() -> Box<Work> {
         let z = [0.0f32; BATCH];
-        Box::new(Work { b: Batch::new(), mass: z, same: z, shm: z, hk: z, hty: z, hm: z, hn: z, eta: z, dmag: z, fac: z, irr: z, drfr: z, c: Contrib::new(), rec: None })
+        Box::new(Work { b: Batch::new(), mass: z, same: z, shm: z, hk: z, hty: z, hm: z, hn: z, phf: z, eta: z, dmag: z, fac: z, irr: z, drfr: z, c: Contrib::new(), rec: None })
     }
 
     /// Gathers the batch's fields and the neighbours' phase data (`BOUND`: a boundary group,
     /// whose particles take a's phase and MassBound; `LAW`: also the law of each neighbour's
-    /// phase). Returns the last slot the shifting rule skips, whose x sum drops what came
-    /// before it (as DualSPHysics codes it).
+    /// phase), in 2D from the group's packed records.
     #[inline(always)]
-    fn gather<const D3: bool, const BOUND: bool, const LAW: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot) -> Option<usize> {
-        let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
-        self.b.gather::<D3>(&g.vx, vys, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
+    fn gather<I: Isa, const D3: bool, const BOUND: bool, const LAW: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot) {
         let (n, np) = (self.b.s.n.min(BATCH), self.b.padded().min(BATCH));
         let pha = &nc.phases[me.phase as usize];
-        let mut last_skip = None;
+        if D3 {
+            self.gather_fields::<BOUND, K>(nc, me, g, n, np);
+        } else {
+            let b = &mut self.b;
+            b.s.j[n..np].fill(g.rec.len() as u32 - 1);
+            packed::gather::<I>(&g.rec, &b.s.j, np, [&mut b.vx, &mut b.vz, &mut b.rho, &mut b.irho, &mut b.press, &mut b.tens, &mut self.mass, &mut self.phf]);
+            for k in n..np {
+                (b.s.dx[k], b.s.dz[k], b.s.rr2[k]) = (0.0, 0.0, nc.ks2);
+            }
+            let (same, shm) = (&mut self.same[..np], &mut self.shm[..np]);
+            if BOUND {
+                same.fill(0.0);
+                let rm = real_mask(n, np);
+                for k in 0..np {
+                    shm[k] = real_only(1.0, rm[k]);
+                }
+            } else {
+                // The padding record's phase is no particle's: same 0, and skipped (shm 0).
+                let (pa, ma, phf, mass) = (me.phase as f32, pha.mass, &self.phf[..np], &self.mass[..np]);
+                for k in 0..np {
+                    let skip = phf[k] != pa && ma > mass[k];
+                    (same[k], shm[k]) = ((phf[k] == pa) as u8 as f32, (!skip) as u8 as f32);
+                }
+            }
+        }
+        if LAW {
+            let (phases, hk, hty, hm, hn) = (&nc.phases[..], &mut self.hk[..np], &mut self.hty[..np], &mut self.hm[..np], &mut self.hn[..np]);
+            for k in 0..np {
+                let ph = if BOUND || k >= n {
+                    pha
+                } else if D3 {
+                    &phases[g.phase[self.b.s.j[k] as usize] as usize]
+                } else {
+                    &phases[self.phf[k] as usize]
+                };
+                (hk[k], hty[k], hm[k], hn[k]) = (ph.hbp.k, ph.hbp.tau_y, ph.hbp.m, ph.hbp.n);
+            }
+        }
+    }
+
+    /// 3D: [`Work::gather`] field by field, and the mass and the phase rules through each
+    /// neighbour's phase index.
+    #[inline(always)]
+    fn gather_fields<const BOUND: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot, n: usize, np: usize) {
+        self.b.gather::<true>(&g.vx, &g.vy, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
+        let pha = &nc.phases[me.phase as usize];
         // Local slices, and the real slots apart from the padding: in one loop with a branch
         // on k < n and the Vec headers re-read after every store, this was a tenth of pass 1.
         let (phase, phases, j) = (&g.phase[..], &nc.phases[..], &self.b.s.j[..n]);
         let (masses, same, shm) = (&mut self.mass[..np], &mut self.same[..np], &mut self.shm[..np]);
-        let (hk, hty, hm, hn) = (&mut self.hk[..np], &mut self.hty[..np], &mut self.hm[..np], &mut self.hn[..np]);
         for k in 0..n {
-            let ph = if BOUND {
-                (masses[k], same[k], shm[k]) = (nc.mass_bound, 0.0, 1.0);
-                pha
+            (masses[k], same[k], shm[k]) = if BOUND {
+                (nc.mass_bound, 0.0, 1.0)
             } else {
                 let pb = phase[j[k] as usize];
                 let ph = &phases[pb as usize];
                 // A lighter phase does not pull a heavier particle.
                 let skip = pb != me.phase && pha.mass > ph.mass;
-                if skip {
-                    last_skip = Some(k);
-                }
-                (masses[k], same[k], shm[k]) = (ph.mass, (pb == me.phase) as u8 as f32, (!skip) as u8 as f32);
-                ph
+                (ph.mass, (pb == me.phase) as u8 as f32, (!skip) as u8 as f32)
             };
-            if LAW {
-                (hk[k], hty[k], hm[k], hn[k]) = (ph.hbp.k, ph.hbp.tau_y, ph.hbp.m, ph.hbp.n);
-            }
         }
         for k in n..np {
             (masses[k], same[k], shm[k]) = (0.0, 0.0, 0.0);
-            if LAW {
-                (hk[k], hty[k], hm[k], hn[k]) = (pha.hbp.k, pha.hbp.tau_y, pha.hbp.m, pha.hbp.n);
-            }
         }
-        last_skip
     }
 }
 
@@ -379,21 +413,19 @@ fn replay<const D3: bool, F: Flush>(f: &F, cp: &ChunkPairs, q: usize, me: &Me, g
         pos += n;
         let s = &mut w.b.s;
         let n = n.min(BATCH);
-        let (gx, gy, gz) = (&g.x[..], if D3 { &g.y[..] } else { &g.x[..] }, &g.z[..]);
-        for k in 0..n {
-            let j = js[k];
-            let ju = j as usize;
-            // The arithmetic of `Slots::append`.
-            let dx = me.x - gx[ju];
-            let dy = if D3 { me.y - gy[ju] } else { 0.0 };
-            let dz = me.z - gz[ju];
-            s.j[k] = j;
-            s.dx[k] = dx;
-            if D3 {
-                s.dy[k] = dy;
+        if D3 {
+            let (gx, gy, gz) = (&g.x[..], &g.y[..], &g.z[..]);
+            for k in 0..n {
+                let j = js[k];
+                let ju = j as usize;
+                // The arithmetic of `Slots::append`.
+                let (dx, dy, dz) = (me.x - gx[ju], me.y - gy[ju], me.z - gz[ju]);
+                (s.j[k], s.dx[k], s.dy[k], s.dz[k]) = (j, dx, dy, dz);
+                s.rr2[k] = dx * dx + dy * dy + dz * dz;
             }
-            s.dz[k] = dz;
-            s.rr2[k] = dx * dx + dy * dy + dz * dz;
+        } else {
+            // 2D: the flush reads the positions with the rest of the record.
+            s.j[..n].copy_from_slice(&js[..n]);
         }
         s.n = n;
         if gid & 1 == 1 {
@@ -412,6 +444,28 @@ fn tau_dot(t: &Sym, fr: [f32; 3]) -> [f32; 3] {
         t[1] * fr[0] + t[3] * fr[1] + t[4] * fr[2],
         t[2] * fr[0] + t[4] * fr[1] + t[5] * fr[2],
     ]
+}
+
+/// 2D: the four groups' records for pass 1 ([`packed`]); nothing in 3D.
+pub fn pack_pass1<const D3: bool>(nc: &NnConsts, fl: &mut Hot, bd: &mut Hot, gh: &mut GhostGroups) {
+    if D3 {
+        return;
+    }
+    let masses: Vec<f32> = nc.phases.iter().map(|p| p.mass).collect();
+    packed::pack_pass1(fl, None, &masses);
+    packed::pack_pass1(&mut gh.fluid.hot, None, &masses);
+    packed::pack_pass1(bd, Some(nc.mass_bound), &[]);
+    packed::pack_pass1(&mut gh.bound.hot, Some(nc.mass_bound), &[]);
+}
+
+/// 2D: the four groups' records turned into pass 2's, once η is known (and copied to the
+/// periodic ghosts).
+pub fn pack_pass2<const D3: bool>(fl: &mut Hot, bd: &mut Hot, gh: &mut GhostGroups) {
+    if !D3 {
+        for g in [fl, bd, &mut gh.fluid.hot, &mut gh.bound.hot] {
+            packed::to_pass2(g);
+        }
+    }
 }
 
 /// The per-particle outputs of pass 1.
@@ -444,6 +498,7 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
     let shift_on = nc.shift != ShiftMode::None;
     assert!(out.ace.len() == n && out.ar.len() == n && out.shift.len() == if shift_on { n } else { 0 } && fl.phase.len() == n);
     assert!(!SPH || out.grad.len() == n);
+    assert!(D3 || [fl, bd, &gh.fluid.hot, &gh.bound.hot].iter().all(|g| g.is_empty() || (g.rec_layout == Layout::Pass1 && g.rec.len() == g.len() + 1)), "2D pass 1 needs its packed records");
     let nchunks = n.div_ceil(CHUNK);
     let grad_c: Vec<&mut [Sym]> = if SPH { out.grad.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [Sym]>::default()).collect() };
     let shift_c: Vec<&mut [[f32; 4]]> = if shift_on { out.shift.chunks_mut(CHUNK).collect() } else { (0..nchunks).map(|_| <&mut [[f32; 4]]>::default()).collect() };
@@ -476,7 +531,7 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
                 let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, CONSTEQ);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
-                let f = Pass1::<D3, SPH, CONSTEQ, K> { k, nc, me, pow, shift_on, bound_cancels };
+                let f = Pass1::<I, D3, SPH, CONSTEQ, K> { k, nc, me, pow, shift_on, bound_cancels, isa: PhantomData };
                 neighbours::<I, D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
                 ace_c[q] = acc.ace;
                 ar_c[q] = acc.ar + if nc.ddt.active() && !acc.ddt_off { acc.delta * pha.khc } else { 0.0 };
@@ -507,7 +562,7 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
 const GRAD_COMPONENTS: [&[usize]; 2] = [&[0, 2, 5], &[0, 1, 2, 3, 4, 5]];
 
 /// Pass 1's work on a batch.
-struct Pass1<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> {
+struct Pass1<'a, I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> {
     k: &'a K,
     nc: &'a NnConsts,
     me: Me,
@@ -515,6 +570,7 @@ struct Pass1<'a, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel
     pow: bool,
     shift_on: bool,
     bound_cancels: bool,
+    isa: PhantomData<I>,
 }
 
 /// Density diffusion of every slot (0 between phases and in padding).
@@ -543,7 +599,7 @@ fn eta_slots<const PUBLISHED: bool, const POW: bool>(w: &mut Work, own: &Hbp32, 
     }
 }
 
-impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for Pass1<'_, D3, SPH, CONSTEQ, K> {
+impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for Pass1<'_, I, D3, SPH, CONSTEQ, K> {
     #[inline(always)]
     fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot) {
         let n = w.b.s.n;
@@ -560,7 +616,11 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
         if self.shift_on && !sh_on {
             acc.sh_cancel = true;
         }
-        let last_skip = if SPH { w.gather::<D3, BOUND, false, K>(nc, me, g) } else { w.gather::<D3, BOUND, true, K>(nc, me, g) };
+        if SPH {
+            w.gather::<I, D3, BOUND, false, K>(nc, me, g);
+        } else {
+            w.gather::<I, D3, BOUND, true, K>(nc, me, g);
+        }
         let np = w.b.padded().min(BATCH);
         // The terms that do not need η, branch-free over the slots (padding gives F = 0).
         let rm = real_mask(n, np);
@@ -667,6 +727,8 @@ impl<const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Flush for 
         acc.visc = acc.visc.max(lane_max(&w.c.visc, np));
         if sh_on {
             // As coded in DualSPHysics, a skipped pair drops the x sum so far.
+            // The last real slot the shifting rule skips (padding has shm 0 too).
+            let last_skip = if BOUND { None } else { w.shm[..n.min(BATCH)].iter().rposition(|&v| v == 0.0) };
             if let Some(l) = last_skip {
                 acc.sh[0] = 0.0;
                 w.c.sh[0][..=l].fill(0.0);
@@ -765,6 +827,7 @@ pub fn pass2<I: Isa, const D3: bool, const CONSTEQ: bool, K: Kernel>(
     assert!(ace.len() == fl.len() && pairs.chunks.len() == fl.len().div_ceil(CHUNK));
     let stress = CONSTEQ || nc.split;
     let groups = [fl, bd, &gh.fluid.hot, &gh.bound.hot];
+    assert!(D3 || groups.iter().all(|g| g.is_empty() || (g.rec_layout == Layout::Pass2 && g.rec.len() == g.len() + 1)), "2D pass 2 needs its packed records");
     ace.par_chunks_mut(CHUNK).zip(pairs.chunks.par_iter()).enumerate().for_each_init(Work::new, |w, (ci, (ace_c, cp))| I::run(#[inline(always)] || {
         assert!(cp.starts.len() == ace_c.len() + 1);
         for q in 0..ace_c.len() {
@@ -772,10 +835,10 @@ pub fn pass2<I: Isa, const D3: bool, const CONSTEQ: bool, K: Kernel>(
             let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, stress);
             let mut acc = Acc::default();
             if stress {
-                let f = Pass2::<D3, CONSTEQ, true, K> { k, nc, me };
+                let f = Pass2::<I, D3, CONSTEQ, true, K> { k, nc, me, isa: PhantomData };
                 replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             } else {
-                let f = Pass2::<D3, CONSTEQ, false, K> { k, nc, me };
+                let f = Pass2::<I, D3, CONSTEQ, false, K> { k, nc, me, isa: PhantomData };
                 replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             }
             let a = &mut ace_c[q];
@@ -790,13 +853,14 @@ pub fn pass2<I: Isa, const D3: bool, const CONSTEQ: bool, K: Kernel>(
 
 /// Pass 2's work on a batch; `STRESS`: a divergence of τ (ViscoTreatment 3, or the split
 /// plastic part).
-struct Pass2<'a, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> {
+struct Pass2<'a, I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> {
     k: &'a K,
     nc: &'a NnConsts,
     me: Me,
+    isa: PhantomData<I>,
 }
 
-impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush for Pass2<'_, D3, CONSTEQ, STRESS, K> {
+impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush for Pass2<'_, I, D3, CONSTEQ, STRESS, K> {
     #[inline(always)]
     fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot) {
         let n = w.b.s.n;
@@ -804,34 +868,57 @@ impl<const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel> Flush f
             return;
         }
         let (k, nc, me) = (self.k, self.nc, &self.me);
-        let vys = if D3 { &g.vy[..] } else { &g.vx[..] };
-        w.b.gather_vel::<D3>(&g.vx, vys, &g.vz, &g.irho, nc.ks2);
         let np = w.b.padded().min(BATCH);
-        // The neighbour's mass, η and τ (a's own for a boundary neighbour, as DualSPHysics
+        let n = n.min(BATCH);
+        // The neighbour's mass and η (a's own η for a boundary neighbour, as DualSPHysics
         // codes it); padding gets mass 0 and a finite η. Real slots and padding in loops of
         // their own, over local slices (as in `Work::gather`).
-        let n = n.min(BATCH);
-        let (phase, phases, etas, taus, j) = (&g.phase[..], &nc.phases[..], &g.eta[..], &g.tau[..], &w.b.s.j[..n]);
-        let (masses, eta_b, tau_b) = (&mut w.mass[..np], &mut w.eta[..np], &mut w.c.tau);
-        for s in 0..n {
-            let (mass, eta, tau) = if BOUND {
-                (nc.mass_bound, me.eta, me.tau)
-            } else {
-                let j = j[s] as usize;
-                (phases[phase[j] as usize].mass, if CONSTEQ { 0.0 } else { etas[j] }, if STRESS { taus[j] } else { [0.0; 6] })
-            };
-            (masses[s], eta_b[s]) = (mass, eta);
-            if STRESS {
-                for c in 0..6 {
-                    tau_b[c][s] = tau[c];
-                }
+        if D3 {
+            w.b.gather_vel::<true>(&g.vx, &g.vy, &g.vz, &g.irho, nc.ks2);
+            let (phase, phases, etas, j) = (&g.phase[..], &nc.phases[..], &g.eta[..], &w.b.s.j[..n]);
+            let (masses, eta_b) = (&mut w.mass[..np], &mut w.eta[..np]);
+            for s in 0..n {
+                (masses[s], eta_b[s]) = if BOUND {
+                    (nc.mass_bound, me.eta)
+                } else {
+                    let j = j[s] as usize;
+                    (phases[phase[j] as usize].mass, if CONSTEQ { 0.0 } else { etas[j] })
+                };
+            }
+            for s in n..np {
+                (masses[s], eta_b[s]) = (0.0, 1.0);
+            }
+        } else {
+            // The replay left only the indices: positions, velocities, mass and η from the
+            // records, then the offsets and r² as `Slots::append` computes them (2D:
+            // dx² + 0 + dz², the +0 exact).
+            let b = &mut w.b;
+            b.s.j[n..np].fill(g.rec.len() as u32 - 1);
+            packed::gather::<I>(&g.rec, &b.s.j, np, [&mut b.s.dx, &mut b.s.dz, &mut b.vx, &mut b.vz, &mut b.irho, &mut w.mass, &mut w.eta, &mut b.press]);
+            let (dx, dz, rr2) = (&mut b.s.dx[..np], &mut b.s.dz[..np], &mut b.s.rr2[..np]);
+            for s in 0..np {
+                let (x, z) = (me.x - dx[s], me.z - dz[s]);
+                (dx[s], dz[s], rr2[s]) = (x, z, x * x + z * z);
+            }
+            for s in n..np {
+                (dx[s], dz[s], rr2[s]) = (0.0, 0.0, nc.ks2);
+            }
+            if BOUND {
+                w.eta[..n].fill(me.eta);
             }
         }
-        for s in n..np {
-            (masses[s], eta_b[s]) = (0.0, 1.0);
-            if STRESS {
+        if STRESS {
+            let (taus, j, tau_b) = (&g.tau[..], &w.b.s.j[..n], &mut w.c.tau);
+            for s in 0..np {
+                let tau = if s >= n {
+                    [0.0; 6]
+                } else if BOUND {
+                    me.tau
+                } else {
+                    taus[j[s] as usize]
+                };
                 for c in 0..6 {
-                    tau_b[c][s] = 0.0;
+                    tau_b[c][s] = tau[c];
                 }
             }
         }
