@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{anyhow, bail, Result};
 
-use crate::post::landslide::{self, Dir, Options, Slope};
+use crate::post::landslide::{self, Dir, Options, Slope, Wet};
 use super::select::PartsArgs;
 use crate::post::MkFilter;
 
@@ -27,6 +27,9 @@ pub struct Args {
     /// Largest distance of a run-up particle from the slope line (default 2h).
     #[arg(long, value_name = "D")]
     pub runupdist: Option<f64>,
+    /// Run-up wet criterion: `near` (at least -runupmin other water particles within 2h) or `body` (in the largest connected body of water, particles linked within 2h).
+    #[arg(long, value_name = "near|body", default_value = "near")]
+    pub runupwet: String,
     /// Spray filter: a water particle with fewer other water particles within 2h is ignored.
     #[arg(long, value_name = "N", default_value_t = 2)]
     pub runupmin: usize,
@@ -83,6 +86,7 @@ pub fn run(a: Args) -> Result<i32> {
     o.watermk = mk("watermk", a.watermk)?;
     o.runup = a.runup.as_deref().map(slope).transpose()?;
     o.runupdist = positive("runupdist", a.runupdist)?;
+    o.runupwet = Wet::parse(&a.runupwet).ok_or_else(|| anyhow!("-runupwet:{}: use near or body", a.runupwet))?;
     o.runupmin = a.runupmin;
     o.slidemin = a.slidemin;
     o.slidedir = Dir::parse(&a.slidedir).ok_or_else(|| anyhow!("-slidedir:{}: use +x or -x", a.slidedir))?;

@@ -72,6 +72,49 @@ pub fn supported(c: &Cloud, radius: f64, min_others: usize) -> Vec<bool> {
         .collect()
 }
 
+/// Connected-body filter: `true` for the particles of the largest cluster of the cloud, two
+/// particles being linked when they are within `radius` (the real distance, as in
+/// [`supported`]). A sheet running up a slope stays linked to the water it came from; spray and
+/// the blobs a breaking sheet throws off, however many particles each holds, are not. Ties in
+/// size go to the cluster of the lowest particle index.
+pub fn body(c: &Cloud, radius: f64) -> Vec<bool> {
+    let n = c.len();
+    let pos: Vec<[f64; 3]> = (0..n).map(|i| [c.x[i], c.y[i], c.z[i]]).collect();
+    let all: Vec<usize> = (0..n).collect();
+    let grid = Grid::new(&pos, &all, radius);
+    let r2 = radius * radius;
+    // Union-find with path halving; the root of a cluster is its smallest index.
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for i in 0..n {
+        grid.around(&pos[i], |j| {
+            if j > i {
+                let d = [c.x[j] - c.x[i], c.y[j] - c.y[i], c.z[j] - c.z[i]];
+                if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2 {
+                    let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+                    if a != b {
+                        parent[a.max(b)] = a.min(b);
+                    }
+                }
+            }
+        });
+    }
+    let roots: Vec<usize> = (0..n).map(|i| root(&mut parent, i)).collect();
+    let mut size = vec![0usize; n];
+    for &r in &roots {
+        size[r] += 1;
+    }
+    // max_by_key keeps the last of equal maxima: scan from the top so the lowest root wins.
+    let Some(big) = (0..n).rev().max_by_key(|&r| size[r]) else { return Vec::new() };
+    roots.iter().map(|&r| r == big).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -98,5 +141,27 @@ mod tests {
         }
         assert_eq!(supported(&c, 1.5, 1), [false; 3]);
         assert_eq!(supported(&c, 2.0, 1), [true; 3]);
+    }
+
+    #[test]
+    fn only_the_largest_connected_cluster_is_the_body() {
+        // A 3x3 block at spacing 1 with a one-particle-wide sheet leaving its corner along a
+        // diagonal at spacing 1.4 (linked at 1.5), a 4-particle blob and a drop apart from it.
+        let mut pts: Vec<(f64, f64)> = (0..9).map(|k| ((k % 3) as f64, (k / 3) as f64)).collect();
+        pts.extend((1..=5).map(|k| (2.0 + k as f64, 2.0 + k as f64)));
+        pts.extend([(20.0, 0.0), (21.0, 0.0), (20.0, 1.0), (21.0, 1.0), (30.0, 5.0)]);
+        let c = Cloud::at(&pts);
+        let b = body(&c, 1.5);
+        assert!(b[..14].iter().all(|&x| x), "block and sheet are one body: {b:?}");
+        assert!(b[14..].iter().all(|&x| !x), "the blob and the drop are not");
+        // The neighbour-count filter keeps the blob (3 others each) and drops the sheet's tip.
+        let s = supported(&c, 1.5, 2);
+        assert!(s[14..18].iter().all(|&x| x) && !s[13]);
+        // Just past the link distance the sheet comes off the block.
+        let b = body(&c, 1.4);
+        assert!(b[..9].iter().all(|&x| x) && b[9..].iter().all(|&x| !x));
+        // Two equal clusters: the one holding the lowest index.
+        assert_eq!(body(&Cloud::at(&[(0.0, 0.0), (10.0, 0.0)]), 1.0), [true, false]);
+        assert!(body(&Cloud::default(), 1.0).is_empty());
     }
 }

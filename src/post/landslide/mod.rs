@@ -12,7 +12,10 @@
 //! run-up, slide for the front) within 2h is isolated — a drop — and left out of the run-up and
 //! of the front, rear, length and thickness (N = `-runupmin:N` for water, `-slidemin:N` for the
 //! slide, default 2; 0 keeps every particle). That distance is the real one, in 3D too: only
-//! the measurements are projected, a spanwise line of drops is still spray.
+//! the measurements are projected, a spanwise line of drops is still spray. For the run-up,
+//! `-runupwet:body` replaces it with the connected-body criterion: a water particle is wet
+//! when it belongs to the largest body of water, particles linked when within 2h, so a sheet
+//! running up the slope counts and every detached blob, of any size, does not.
 //!
 //! 1. Run-up (`-runup:x0,z0,x1,z1`, the slope line as a segment from its toe to its top; needs
 //!    `-watermk`): the largest z of the wet water particles (those the spray filter keeps) that
@@ -74,6 +77,25 @@ use super::measure::{csv_name, save_text};
 use super::{classifier_for, data_dir, fmt_g, Classifier, Kind, MkFilter, PartSelection};
 use crate::io::partdata::{PartData, RHEOLOGY_ARRAYS};
 
+/// The run-up's wet criterion (`-runupwet:`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wet {
+    /// `near`: the spray filter, at least `-runupmin:N` other water particles within 2h.
+    Near,
+    /// `body`: part of the largest connected body of water, particles linked within 2h.
+    Body,
+}
+
+impl Wet {
+    pub fn parse(s: &str) -> Option<Wet> {
+        match s {
+            "near" => Some(Wet::Near),
+            "body" => Some(Wet::Body),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Options {
     /// Part files (`-first`, `-last`, `-files`, `-filexml`); its type and mk filters are unused.
@@ -83,6 +105,8 @@ pub struct Options {
     pub runup: Option<Slope>,
     /// Largest distance from the slope line; `None` = 2h.
     pub runupdist: Option<f64>,
+    /// Which water particles are wet for the run-up.
+    pub runupwet: Wet,
     /// Spray filter: fewest other water / slide particles within 2h.
     pub runupmin: usize,
     pub slidemin: usize,
@@ -107,6 +131,7 @@ impl Options {
             watermk: None,
             runup: None,
             runupdist: None,
+            runupwet: Wet::Near,
             runupmin: 2,
             slidemin: 2,
             slidedir: Dir::PlusX,
@@ -290,7 +315,10 @@ fn measure_part(part: &PartData, water: &Cloud, slide: &Cloud, opt: &Options, re
     let h = &part.header;
     let radius = 2.0 * h.h;
     if let Some(slope) = &opt.runup {
-        let wet = supported(water, radius, opt.runupmin);
+        let wet = match opt.runupwet {
+            Wet::Near => supported(water, radius, opt.runupmin),
+            Wet::Body => cloud::body(water, radius),
+        };
         rep.runup.push(runup::runup(water, &wet, slope, opt.runupdist.unwrap_or(2.0 * h.h)));
     }
     if opt.do_front() {
