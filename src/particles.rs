@@ -53,6 +53,9 @@ pub struct ParticleSet {
     /// Index into `blocks` for each particle.
     pub block: Vec<u16>,
     pub blocks: Blocks,
+    /// mDBC only: the normal of each boundary particle (index = id, ids below `nbound`), from
+    /// the particle to the wall's surface, as GenCase's `BoundNor`; empty for DBC.
+    pub bound_nor: Vec<[f32; 3]>,
 }
 
 /// A case's mk blocks in id order: all that output and run control need of the case once the
@@ -91,6 +94,10 @@ impl Blocks {
     /// The Idp ranges of the fluid blocks whose mkfluid `keep` accepts.
     pub fn fluid_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
         IdRanges(self.iter().filter(|b| b.kind == BlockKind::Fluid && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+    }
+    /// The Idp ranges of the boundary blocks (fixed, moving, floating) whose mkbound `keep` takes.
+    pub fn bound_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
+        IdRanges(self.iter().filter(|b| b.kind.is_bound() && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
     }
     pub fn count(&self, kind: BlockKind) -> u64 {
         self.iter().filter(|b| b.kind == kind).map(|b| b.count).sum()

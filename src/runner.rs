@@ -196,6 +196,10 @@ fn run_in_pool(scene: Scene, particles: ParticleSet, mut opt: RunOptions) -> Res
         }
     };
     let t_begin = solver.time;
+    if solver.scene.boundary == crate::scene::Boundary::Mdbc && !restarted {
+        let b = &solver.bound;
+        crate::output::normals::write(&opt.outdir, &blocks, &b.idp, &b.pos, &b.nor)?;
+    }
     solver.set_divergence_checks(opt.divergence_checks);
     if let Some((step, idp)) = opt.inject_nan {
         solver.inject_nan(step, idp);

@@ -167,6 +167,17 @@ pub struct Overrides {
     pub shifting: Option<ShiftMode>,
     pub rhop_out: Option<(f64, f64)>,
     pub hbp_law: Option<HbpLaw>,
+    /// `-dbc`, `-mdbc`.
+    pub boundary: Option<Boundary>,
+}
+
+/// The wall treatment (`Boundary`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Boundary {
+    /// Dynamic boundary conditions (`dbc.rs`).
+    Dbc,
+    /// Modified DBC, its original mode (SlipMode 1, `mdbc.rs`).
+    Mdbc,
 }
 
 /// Everything the solver and the writers need, resolved.
@@ -223,6 +234,8 @@ pub struct Scene {
     pub notes: Vec<String>,
     /// `<special><initialize><fluidvelocity>`: velocities set before the first step.
     pub init_velocity: Vec<crate::solver::initialize::InitVelocity>,
+    /// mDBC: `<special><initialize><boundnormal_set>` (DBC: empty).
+    pub init_normals: Vec<crate::solver::initialize::InitNormal>,
     /// `<special><accinputs>` (empty: no imposed acceleration, no per-step work).
     pub acc_inputs: Vec<crate::solver::accinput::AccInput>,
     /// `<special><savedt>` (None: no dt statistics are kept).
@@ -233,6 +246,44 @@ pub struct Scene {
     pub multiphase: Option<MultiPhase>,
     /// Imposed boundary motion (None: no moving particles, the boundary is sorted once).
     pub motion: Option<SceneMotion>,
+    pub boundary: Boundary,
+}
+
+/// What an mDBC run needs of its case, checked as DualSPHysics v5.4 checks it
+/// (JSph::ConfigBoundNormals): SlipMode 1, normals in the input or from
+/// `<boundnormal_set>`, at least one boundary particle with a normal; the count of those
+/// without one goes to Run.out. Returns the resolved `<boundnormal_set>`s.
+fn mdbc_normals(case: &Case, ps: &ParticleSet, ov: &Overrides, multiphase: bool, periodic: &[Option<[f64; 3]>; 3], notes: &mut Vec<String>) -> Result<Vec<crate::solver::initialize::InitNormal>> {
+    let file = case.file.display();
+    let p = &case.params;
+    if ov.boundary.is_none() && p.slip_mode != 1 {
+        let name = if p.slip_mode == 2 { "no-slip" } else { "free-slip" };
+        bail!("{file}: unsupported: mDBC SlipMode={} ({name}); rsph has SlipMode 1 (DBC velocity) only", p.slip_mode);
+    }
+    if multiphase {
+        bail!("{file}: unsupported: mDBC walls with <nnphases>");
+    }
+    if periodic.iter().any(Option::is_some) {
+        bail!("{file}: unsupported: mDBC with periodic boundaries");
+    }
+    let sets: Vec<_> = case.special.init_normals.iter().map(|d| crate::solver::initialize::InitNormal::new(d, ps)).collect();
+    let nb = ps.nbound() as usize;
+    if ps.bound_nor.is_empty() && sets.is_empty() {
+        bail!("{file}: no normal data for mDBC in the input (the .bi4 has no BoundNor and there is no <special><initialize><boundnormal_set>)");
+    }
+    let mut nor = if ps.bound_nor.is_empty() { vec![[0.0; 3]; nb] } else { ps.bound_nor.clone() };
+    let ids: Vec<u32> = (0..nb as u32).collect();
+    for s in &sets {
+        s.apply(&ids, &ps.pos[..nb], &mut nor);
+    }
+    let null = nor.iter().filter(|n| **n == [0.0; 3]).count();
+    if null == nb {
+        bail!("{file}: no valid normal vectors for using mDBC");
+    }
+    if null > 0 {
+        notes.push(format!("mDBC: {null} of {nb} fixed or moving boundary particles have no normal (they stay DBC)"));
+    }
+    Ok(sets)
 }
 
 /// The case's `<motion>` and which object moves each moving block.
@@ -301,6 +352,7 @@ impl Scene {
     /// reader's message.
     pub fn new(case: &Case, constants: &Constants, particles: &ParticleSet, ov: &Overrides) -> Result<Scene> {
         let p = &case.params;
+        let boundary = ov.boundary.unwrap_or(if p.boundary == 2 { Boundary::Mdbc } else { Boundary::Dbc });
         p.check_required().map_err(|e| anyhow!("{e}"))?;
         if let Some(u) = case.blockers(Stage::Solver).next() {
             return Err(anyhow!("{}", u.to_error()));
@@ -427,6 +479,15 @@ impl Scene {
                 bail!("{at}: unsupported: ViscoTime in a case with <nnphases> (each phase has its own visco) at {}", at.path);
             }
         }
+        let init_normals = match boundary {
+            Boundary::Dbc => {
+                if let Some(n) = &case.normals {
+                    notes.push(format!("<casedef><normals> ({}) is not used: the walls are DBC", n.at));
+                }
+                Vec::new()
+            }
+            Boundary::Mdbc => mdbc_normals(case, particles, ov, multiphase.is_some(), &periodic, &mut notes)?,
+        };
         if !case.special.outputparts.is_empty() {
             notes.push("<special><outputparts> filters are ignored: every particle is saved".into());
         }
@@ -452,6 +513,7 @@ impl Scene {
             visco_time,
             savedt: case.special.savedt.clone(),
             acc_inputs,
+            init_normals,
             init_velocity: case.special.init_velocity.iter().map(|d| crate::solver::initialize::InitVelocity::new(d, particles)).collect(),
             dt_all_particles: p.dt_all_particles,
             dp: c.dp,
@@ -485,6 +547,7 @@ impl Scene {
             )?,
             multiphase,
             motion,
+            boundary,
         })
     }
 
@@ -519,7 +582,11 @@ impl Scene {
     /// The configuration line of Run.csv and the summary of Run.out, DualSPHysics' style:
     /// `Case - 2D - DBC - Verlet - (40) - Wendland - Visco_Artificial(0.02b1) - DDT2(0.1) - RhopOut(700-1300)`.
     pub fn config_string(&self) -> String {
-        let mut s = format!("{} - {} - DBC", self.case_name, if self.dim == Dim::D2 { "2D" } else { "3D" });
+        let bc = match self.boundary {
+            Boundary::Dbc => "DBC",
+            Boundary::Mdbc => "mDBC(DBC vel=0)",
+        };
+        let mut s = format!("{} - {} - {bc}", self.case_name, if self.dim == Dim::D2 { "2D" } else { "3D" });
         match self.step {
             StepAlgorithm::Verlet { euler_every } => s += &format!(" - Verlet - ({euler_every})"),
             StepAlgorithm::Symplectic => s += " - Symplectic",
@@ -621,7 +688,13 @@ impl fmt::Display for Scene {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "CaseName=\"{}\"", self.case_name)?;
         writeln!(f, "Dimension={}", if self.dim == Dim::D2 { "2D" } else { "3D" })?;
-        writeln!(f, "Boundary=\"DBC\" (Crespo et al. 2007)")?;
+        match self.boundary {
+            Boundary::Dbc => writeln!(f, "Boundary=\"DBC\" (Crespo et al. 2007)")?,
+            Boundary::Mdbc => writeln!(f, "Boundary=\"mDBC\" (English et al. 2022)\n  SlipMode=\"DBC vel=0\"\n  mDBC-Corrector=False\n  No Penetration=False")?,
+        }
+        for n in &self.init_normals {
+            writeln!(f, "Initialize: {}", n.text)?;
+        }
         match self.step {
             StepAlgorithm::Verlet { euler_every } => writeln!(f, "StepAlgorithm=\"Verlet\"\n  VerletSteps={euler_every}")?,
             StepAlgorithm::Symplectic => writeln!(f, "StepAlgorithm=\"Symplectic\"")?,
@@ -792,6 +865,7 @@ pub fn particles_with_blocks(blocks: impl Into<Blocks>, pd: &PartData) -> Result
         idp: Vec::with_capacity(n),
         block: Vec::with_capacity(n),
         blocks: blocks.into(),
+        bound_nor: Vec::new(),
     };
     let mut order: Vec<u32> = (0..n as u32).collect();
     order.sort_by_key(|&i| pd.idp[i as usize]);
@@ -804,6 +878,23 @@ pub fn particles_with_blocks(blocks: impl Into<Blocks>, pd: &PartData) -> Result
         ps.rhop.push(pd.rhop[i]);
         ps.idp.push(pd.idp[i]);
         ps.block.push(b as u16);
+    }
+    // GenCase writes the normals of the boundary particles (ids 0..nbound, which lead a case
+    // file) as `BoundNor`, one per boundary particle in file order.
+    if let Some(a) = pd.extra.iter().find(|a| a.name == "BoundNor") {
+        let crate::io::bi4::ArrayData::Float3(v) = &a.data else { bail!("BoundNor is not a float3 array") };
+        let nb = ps.nbound() as usize;
+        if v.len() != nb {
+            bail!("BoundNor has {} normals for {nb} boundary particles", v.len());
+        }
+        ps.bound_nor = vec![[0.0; 3]; nb];
+        for (i, nor) in v.iter().enumerate() {
+            let id = pd.idp[i] as usize;
+            if id >= nb {
+                bail!("BoundNor: particle {i} of the file (id {id}) is not a boundary particle; the file is not in GenCase's order");
+            }
+            ps.bound_nor[id] = *nor;
+        }
     }
     Ok(ps)
 }

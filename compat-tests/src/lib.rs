@@ -133,17 +133,23 @@ pub fn same6(a: f64, b: f64) -> bool {
 /// external files (STL, VTK...), the case and those files are copied to a scratch folder
 /// first, as the gencase-corpus procedure did.
 pub fn load_corpus_case(corpus: &Path, stem: &str) -> Result<rsph::case::Case, rsph::case::CaseError> {
+    load_corpus_case_as(corpus, stem, None)
+}
+
+/// [`load_corpus_case`] for GenCase's output `out` (`OUT/NAME`: its `CaseName` names the
+/// shape files a case may read back, its folder is where GenCase looks for them).
+pub fn load_corpus_case_as(corpus: &Path, stem: &str, out: Option<&Path>) -> Result<rsph::case::Case, rsph::case::CaseError> {
     let def = corpus.join(format!("{stem}_Def.xml"));
     let data = corpus.join("data").join(stem);
     if !data.is_dir() {
-        return rsph::case::Case::load(&def);
+        return rsph::case::Case::load_as(&def, None, out);
     }
     let tmp = std::env::temp_dir().join(format!("rsph-corpus-{}-{stem}", std::process::id()));
     let _ = std::fs::create_dir_all(&tmp);
     copy_dir(&data, &tmp);
     let target = tmp.join(format!("{stem}_Def.xml"));
     std::fs::copy(&def, &target).map_err(|e| rsph::case::CaseError::Io(format!("copying {}: {e}", def.display())))?;
-    rsph::case::Case::load(&target)
+    rsph::case::Case::load_as(&target, None, out)
 }
 
 fn copy_dir(from: &Path, to: &Path) {
@@ -217,4 +223,15 @@ pub fn assert_run_folder_whole(dir: &Path) {
             }
         }
     }
+}
+
+/// Mean pressure of the boundary particles (`idp < nbound`) at height `z` (within 1e-4 m)
+/// with `x0 < x < x1`, from their density by Tait's equation (ρ0 `rho0`, `b`, γ `gamma`), and
+/// how many there are: the wall pressure of a flat bottom away from its corners.
+pub fn wall_pressure(pd: &rsph::io::partdata::PartData, nbound: u32, z: f64, x0: f64, x1: f64, [rho0, b, gamma]: [f64; 3]) -> (f64, usize) {
+    let p: Vec<f64> = (0..pd.npok())
+        .filter(|&i| pd.idp[i] < nbound && (pd.pos[i][2] - z).abs() < 1e-4 && pd.pos[i][0] > x0 && pd.pos[i][0] < x1)
+        .map(|i| b * ((pd.rhop[i] as f64 / rho0).powf(gamma) - 1.0))
+        .collect();
+    (p.iter().sum::<f64>() / p.len().max(1) as f64, p.len())
 }

@@ -10,8 +10,11 @@ use rsph::gencase::generate;
 use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching: a regression below this many exact matches fails.
-/// Raise it as shapes are added (the goal is 80% of the generated cases).
-const MIN_MATCHING: usize = 30;
+/// Raise it as shapes are added (the goal is 80% of the generated cases). 29 since
+/// the mDBC normals are compared too: 30_ChronoFlexibleObstacle's particles match but its
+/// normals come from its `hdp` surface, which has 6 shapes fewer than GenCase's (the known
+/// shapeout mismatch, `src/gencase/shapes.rs`), so 463 of its 10,751 normals differ.
+const MIN_MATCHING: usize = 29;
 
 enum Outcome {
     Match,
@@ -21,13 +24,22 @@ enum Outcome {
 
 /// The silent-emptiness warnings of rsph gencase (a draw or fill that makes nothing, an mk
 /// drawn over entirely) on a case the real GenCase generated: each is a false alarm.
-fn false_alarms(stem: &str, g: &rsph::gencase::Generated) -> Vec<String> {
-    g.warnings.iter().map(|w| format!("{stem}: {w}")).collect()
+fn false_alarms(stem: &str, g: &rsph::gencase::Generated, gencase_out: &str) -> Vec<String> {
+    // GenCase warns of boundary particles without a normal too.
+    let gencase_warns_normals = gencase_out.contains("There are boundary particles without normal data");
+    g.warnings.iter().filter(|w| !(gencase_warns_normals && w.msg.contains("have no normal"))).map(|w| format!("{stem}: {w}")).collect()
 }
 
 fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> Outcome {
-    let case = load_corpus_case(corpus, stem);
-    let case = match case {
+    let Some(xml) = std::fs::read_dir(refdir).ok().and_then(|rd| {
+        rd.filter_map(|e| e.ok().map(|e| e.path())).find(|p| p.extension().is_some_and(|x| x == "xml"))
+    }) else {
+        return Outcome::Differs("no GenCase xml".into());
+    };
+    // Generated as GenCase's output (its name, in a scratch folder), as `rsph gencase DEF
+    // OUT/NAME` does.
+    let out = std::env::temp_dir().join(format!("rsph-gencase-corpus-{}", std::process::id())).join(xml.file_stem().unwrap_or_default());
+    let case = match load_corpus_case_as(corpus, stem, Some(&out)) {
         Ok(c) => c,
         Err(e) => return Outcome::Refused(format!("read: {e}")),
     };
@@ -36,12 +48,7 @@ fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> 
         Err(CaseError::Unsupported { feature, at }) => return Outcome::Refused(format!("unsupported: {feature} at {}", at.path)),
         Err(e) => return Outcome::Refused(format!("{e}")),
     };
-    let Some(xml) = std::fs::read_dir(refdir).ok().and_then(|rd| {
-        rd.filter_map(|e| e.ok().map(|e| e.path())).find(|p| p.extension().is_some_and(|x| x == "xml"))
-    }) else {
-        return Outcome::Differs("no GenCase xml".into());
-    };
-    alarms.extend(false_alarms(stem, &g));
+    alarms.extend(false_alarms(stem, &g, &std::fs::read_to_string(xml.with_extension("out")).unwrap_or_default()));
     let want = match gencase_blocks(&xml) {
         Ok(b) => b,
         Err(e) => return Outcome::Differs(format!("cannot read GenCase xml: {e}")),
@@ -71,6 +78,9 @@ fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> 
                 if d > 1e-9 * g.constants.dp.max(1.0) {
                     why.push(format!("positions differ: largest nearest-match distance {d:.3e} m (dp {})", g.constants.dp));
                 }
+                if let Some(w) = normals_differ(&g.particles, &p) {
+                    why.push(w);
+                }
             }
             Err(e) => why.push(format!("cannot read GenCase bi4: {e}")),
         }
@@ -80,6 +90,27 @@ fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> 
     } else {
         Outcome::Differs(why.join("; "))
     }
+}
+
+/// The mDBC normals (`BoundNor`) of GenCase's case .bi4 against rsph's, by id; None when
+/// they agree within 1e-4 dp or GenCase wrote none.
+fn normals_differ(ours: &rsph::particles::ParticleSet, theirs: &PartData) -> Option<String> {
+    let arr = theirs.extra.iter().find(|a| a.name == "BoundNor")?;
+    let rsph::io::bi4::ArrayData::Float3(nor) = &arr.data else { return Some("GenCase's BoundNor is not float3".into()) };
+    if ours.bound_nor.len() != nor.len() {
+        return Some(format!("BoundNor: rsph {} normals, GenCase {}", ours.bound_nor.len(), nor.len()));
+    }
+    let tol = 1e-4 * theirs.header.dp;
+    let (mut bad, mut worst, mut given) = (0, 0f64, 0);
+    for (k, n) in nor.iter().enumerate() {
+        let m = ours.bound_nor[theirs.idp[k] as usize];
+        let d = (0..3).map(|c| (n[c] as f64 - m[c] as f64).powi(2)).sum::<f64>().sqrt();
+        given += usize::from(n.iter().any(|&v| v != 0.0));
+        worst = worst.max(d);
+        bad += usize::from(d > tol);
+    }
+    println!("    BoundNor: {given} of {} normals given by GenCase; {bad} differ by more than {tol:.1e} m (largest {worst:.2e} m)", nor.len());
+    (bad > 0).then(|| format!("BoundNor: {bad} of {} normals differ (largest {worst:.3e} m)", nor.len()))
 }
 
 #[test]

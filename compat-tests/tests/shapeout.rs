@@ -17,7 +17,7 @@
 
 use std::path::{Path, PathBuf};
 
-use compat_tests::{load_corpus_case, shared_or_skip};
+use compat_tests::{load_corpus_case_as, shared_or_skip};
 use rayon::prelude::*;
 
 /// Lines that must match: of the 55 compared by default, and of all 62.
@@ -71,9 +71,9 @@ fn run_case(corpus: &Path, work: &Path, out_file: &Path) -> Vec<(String, Outcome
     let out_name = out_file.file_stem().unwrap().to_string_lossy().to_string();
     let lines = real_lines(out_file);
     let label = |name: &str| format!("{stem}: {name}");
-    let generated = load_corpus_case(corpus, &stem).map_err(|e| e.to_string()).and_then(|case| {
+    let base = work.join(&stem).join(&out_name);
+    let generated = load_corpus_case_as(corpus, &stem, Some(&base)).map_err(|e| e.to_string()).and_then(|case| {
         let g = rsph::gencase::generate(&case).map_err(|e| e.to_string())?;
-        let base = work.join(&stem).join(&out_name);
         rsph::gencase::output::write_all(&case, &g, &base).map_err(|e| e.to_string())?;
         Ok((g.log, base))
     });

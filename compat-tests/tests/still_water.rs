@@ -46,7 +46,7 @@ fn check_still_water(tag: &str, width: f64, depth: f64, dp: f64, tmax: f64, vmax
     let mut opt = RunOptions::new(out.clone());
     opt.save.vtk = true;
     opt.save.svres = true;
-    let mut s = run(scene, input.particles.clone(), opt.clone()).expect("run");
+    let s = run(scene, input.particles.clone(), opt.clone()).expect("run");
     println!("{tag}: {np0} particles ({nfluid} fluid), {} steps to t={:.4} s in {:.1} s ({:.3} us/particle-step)", s.steps, s.time, s.wall, s.us_per_particle_step());
     assert_eq!(s.out_total, 0, "particles were excluded");
     let last = out.join(format!("data/Part_{:04}.bi4", s.parts - 1));

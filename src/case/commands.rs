@@ -173,6 +173,10 @@ pub enum CmdKind {
     /// `<shapeout file=".." reset="..">`: writes the shapes recorded since the last reset;
     /// `reset` (default true) clears the record afterwards.
     ShapeOut { file: String, reset: bool },
+    /// `<setnormalinvert invert="..">`: shapes drawn from here on are recorded with their
+    /// vertex order reversed, so their normals (and the mDBC normals taken from them) point
+    /// the other way.
+    SetNormalInvert(bool),
     Print(String),
 }
 
@@ -196,7 +200,7 @@ pub struct Geometry {
 
 /// Commands whose only effect is on debug output or on features outside particle
 /// generation; they are accepted and noted, not refused.
-const NO_PARTICLE_EFFECT: &[&str] = &["setnormalinvert", "cellsout", "pointsmkout", "debugout", "dpctessave", "dpctesload"];
+const NO_PARTICLE_EFFECT: &[&str] = &["cellsout", "pointsmkout", "debugout", "dpctessave", "dpctesload"];
 
 /// Limit on nested `runlist` calls, so a list that runs itself fails cleanly.
 const MAX_LIST_DEPTH: usize = 32;
@@ -283,6 +287,10 @@ impl<'a> CommandReader<'a> {
             "setshapemode" => {
                 let t = c.text_trim().to_string();
                 self.push(c, CmdKind::SetShapeMode(t));
+            }
+            "setnormalinvert" => {
+                let invert = cx.bool_attr(c, "invert")?.unwrap_or(false);
+                self.push(c, CmdKind::SetNormalInvert(invert));
             }
             "move" => {
                 let v = cx.vec3(c)?;

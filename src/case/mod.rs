@@ -77,10 +77,13 @@ pub struct ParticlesDef {
 
 #[derive(Debug, Clone)]
 pub struct Case {
-    /// Case name: the file stem without `_Def`.
+    /// Case name: GenCase's output name, else the file stem without `_Def`.
     pub name: String,
     pub file: PathBuf,
     pub dir: PathBuf,
+    /// The folder GenCase's output goes to, where GenCase looks for files the case names
+    /// relative to its output (the `<normals>` mesh); the case's folder when not given.
+    pub out_dir: PathBuf,
     pub ctes: ConstantsDef,
     pub mkconfig: MkConfig,
     pub mkconfig_orient: MkOrient,
@@ -90,6 +93,8 @@ pub struct Case {
     pub special: Special,
     pub motion: motion::Motion,
     pub floatings: Vec<motion::Floating>,
+    /// `<casedef><normals>`: how GenCase computes the mDBC normals of the boundary particles.
+    pub normals: Option<NormalsDef>,
     /// From a GenCase output xml only.
     pub particles: Option<ParticlesDef>,
     pub constants: Option<Constants>,
@@ -97,6 +102,78 @@ pub struct Case {
     pub unsupported: Vec<Unsupported>,
     /// The parsed document, kept so gencase can write its output xml from it.
     pub doc: Document,
+}
+
+/// `<casedef><normals>`: GenCase's mDBC normals (`src/gencase/normals.rs`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NormalsDef {
+    pub at: Loc,
+    /// The geometry the normals are taken from: the deprecated form's `<geometryfile>` and
+    /// `<distanceh>`, or v5.4's `<norgeometry>`.
+    pub geometry: Option<NorGeometry>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct NorGeometry {
+    /// The mesh file (`[CaseName]_hdp_Actual.vtk`, a `<shapeout>` of the same run, or a file
+    /// beside the case), `[expr]`s substituted.
+    pub file: String,
+    /// Largest distance of a particle behind a face, in h (default 2).
+    pub distanceh: f64,
+    pub at: Loc,
+}
+
+/// Reads `<normals>`, refusing (for the gencase stage) what rsph does not compute.
+fn read_normals(cx: &mut Ctx, el: &Element) -> Result<NormalsDef, CaseError> {
+    // v5.2 writes `value=`, v5.4 `v=`.
+    let val = |cx: &Ctx, e: &Element| -> Result<Option<f64>, CaseError> {
+        match cx.num(e, "v")? {
+            Some(v) => Ok(Some(v)),
+            None => cx.num(e, "value"),
+        }
+    };
+    let geometry_of = |cx: &mut Ctx, g: &Element| -> Result<Option<NorGeometry>, CaseError> {
+        let Some(f) = g.child("geometryfile") else { return Ok(None) };
+        let file = cx.text_attr(f, "file")?.filter(|t| !t.trim().is_empty()).ok_or_else(|| cx.err(f, "<geometryfile> needs file=\"...\""))?;
+        let distanceh = match g.child("distanceh") {
+            Some(d) => val(cx, d)?.ok_or_else(|| cx.err(d, "<distanceh> needs v=\"...\""))?,
+            None => 2.0,
+        };
+        if let Some(m) = g.child("maxsizeh") {
+            if val(cx, m)?.unwrap_or(0.0) != 0.0 {
+                cx.unsupported(m, "<normals> <maxsizeh> (a limit on the normal size)", Stage::Gencase);
+            }
+        }
+        Ok(Some(NorGeometry { file: file.trim().to_string(), distanceh, at: cx.loc(f) }))
+    };
+    let mut geometry = None;
+    for c in el.elements() {
+        if !cx.active(c)? {
+            continue;
+        }
+        match c.name.to_ascii_lowercase().as_str() {
+            // The deprecated form (v5.0-5.2): the geometry's settings straight under <normals>.
+            "geometryfile" | "distanceh" => {
+                if geometry.is_none() {
+                    geometry = geometry_of(cx, el)?;
+                }
+            }
+            "norgeometry" => {
+                // GenCase v5.4 reads its settings from children only and stops on an attribute
+                // ("Attribute 'file' is unknown").
+                if let Some(a) = c.attrs.iter().find(|a| !["comment", "active"].iter().any(|k| a.name.eq_ignore_ascii_case(k))) {
+                    return Err(cx.err(c, format!("attribute '{}' is unknown: <norgeometry> takes <geometryfile file=\"...\"/> and <distanceh v=\"...\"/> as children", a.name)));
+                }
+                geometry = Some(geometry_of(cx, c)?.ok_or_else(|| cx.err(c, "<norgeometry> needs a <geometryfile file=\"...\"/> child"))?);
+            }
+            "svshapes" | "svnormals" | "maxsizeh" => {}
+            other => cx.unsupported(c, format!("<normals><{other}>"), Stage::Gencase),
+        }
+    }
+    if el.child("geometryfile").is_some() {
+        cx.warn(el, "this <normals> form (geometryfile directly under <normals>) is deprecated in GenCase v5.4; <norgeometry> replaces it");
+    }
+    Ok(NormalsDef { at: cx.loc(el), geometry })
 }
 
 /// The file a user may name without `.xml`, as DualSPHysics scripts do (`GenCase Case_Def`).
@@ -118,19 +195,33 @@ impl Case {
     /// GenCase's `-dp:`: `dp` replaces `<definition dp>`, before any expression reads `Dp`, so
     /// one file serves every resolution when its sizes are written in terms of `Dp`.
     pub fn load_dp(path: &Path, dp: Option<f64>) -> Result<Case, CaseError> {
+        Self::load_as(path, dp, None)
+    }
+
+    /// [`Case::load_dp`] for GenCase's output `OUT/NAME`: GenCase's `CaseName` is the output's
+    /// name, not the definition's (`GenCase Tank_Def out/Other` writes `Other_hdp_Actual.vtk`
+    /// and finds it again as `[CaseName]_hdp_Actual.vtk`), and it opens the `<normals>` mesh
+    /// in OUT ("Cannot open the file. File: OUT/VaneShear_hdp_Actual.vtk"). Without one, the
+    /// definition's name less `_Def` and its folder, as `GenCase Case_Def Case` gives.
+    pub fn load_as(path: &Path, dp: Option<f64>, out: Option<&Path>) -> Result<Case, CaseError> {
         let path = resolve_xml_path(path);
         let doc = Document::load(&path)?;
-        Self::from_document_dp(doc, dp)
+        let name = out.and_then(|o| o.file_name()).map(|n| n.to_string_lossy().into_owned());
+        let mut case = Self::from_document_dp(doc, dp, name.as_deref())?;
+        if let Some(dir) = out.and_then(|o| o.parent()) {
+            case.out_dir = dir.to_path_buf();
+        }
+        Ok(case)
     }
 
     pub fn from_document(doc: Document) -> Result<Case, CaseError> {
-        Self::from_document_dp(doc, None)
+        Self::from_document_dp(doc, None, None)
     }
 
-    fn from_document_dp(doc: Document, dp_override: Option<f64>) -> Result<Case, CaseError> {
+    fn from_document_dp(doc: Document, dp_override: Option<f64>, case_name: Option<&str>) -> Result<Case, CaseError> {
         let file = doc.file.display().to_string();
         let stem = doc.file.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        let name = stem.strip_suffix("_Def").unwrap_or(&stem).to_string();
+        let name = case_name.map_or_else(|| stem.strip_suffix("_Def").unwrap_or(&stem).to_string(), str::to_string);
         let dir = doc.file.parent().map(Path::to_path_buf).unwrap_or_default();
         let mut cx = Ctx::new(&file);
         let root = &doc.root;
@@ -176,6 +267,7 @@ impl Case {
 
         let mut initials = Vec::new();
         let mut floatings = Vec::new();
+        let mut normals = None;
         let mut motion = motion::Motion::default();
         if let Some(cd) = casedef {
             for c in cd.elements() {
@@ -188,14 +280,16 @@ impl Case {
                     }
                     "motion" => motion = motion::Motion::read(&mut cx, c)?,
                     "normals" => {
-                        // Normals only feed mDBC, which the solver refuses; the particles
-                        // themselves do not depend on them.
+                        // Normals only feed mDBC; the particles themselves do not depend on
+                        // them, and a DBC run ignores them (Scene::new decides).
                         if cx.active(c)? {
-                            cx.unsupported(c, "<normals> (mDBC boundary normals; the particles are generated without BoundNor)", Stage::Solver)
+                            normals = Some(read_normals(&mut cx, c)?);
                         }
                     }
                     "properties" => cx.warn(c, "<properties> is Chrono/DEM metadata; rsph does not use it"),
-                    "setnormalinvert" => cx.warn(c, "<setnormalinvert> only affects mDBC normals, which rsph does not compute"),
+                    // Inside <commands> it turns the shapes drawn after it; here GenCase v5.4
+                    // takes no notice of it (a tank's normals are the same with invert="true").
+                    "setnormalinvert" => cx.warn(c, "<setnormalinvert> directly under <casedef> has no effect (GenCase v5.4 ignores it there too); put it in the <commands> before the shapes it should turn"),
                     other => cx.unsupported(c, format!("<casedef><{other}>"), Stage::Gencase),
                 }
             }
@@ -240,6 +334,7 @@ impl Case {
         Ok(Case {
             name,
             file: doc.file.clone(),
+            out_dir: dir.clone(),
             dir,
             ctes,
             mkconfig,
@@ -250,6 +345,7 @@ impl Case {
             special,
             motion,
             floatings,
+            normals,
             particles,
             constants,
             warnings: cx.warnings,

@@ -220,9 +220,7 @@ impl Parameters {
             "saveposdouble" => self.save_pos_double = flag(cx)?,
             "boundary" => {
                 self.boundary = int(cx)?;
-                if self.boundary == 2 {
-                    cx.unsupported(c, "mDBC boundary (Boundary=2)", Stage::Solver);
-                } else if self.boundary != 1 {
+                if self.boundary != 1 && self.boundary != 2 {
                     return Err(cx.err(c, format!("Boundary={raw}: must be 1 (DBC) or 2 (mDBC)")));
                 }
             }
@@ -339,6 +337,9 @@ impl Parameters {
             "domainfixed" | "domainparticles" | "domainparticlesmin" | "domainparticlesmax" | "domainparticlesprcmin" | "domainparticlesprcmax" => {
                 cx.unsupported(c, format!("deprecated domain parameter {key} (use <simulationdomain>)"), Stage::Solver);
             }
+            // v5.0-5.2 mDBC settings: v5.4 no longer reads them (its determinant limit is
+            // fixed, and its correction runs in single precision throughout).
+            "mdbcthreshold" | "mdbcfastsingle" => cx.warn(c, format!("parameter {key} is not read by DualSPHysics v5.4, nor by rsph: ignored")),
             k if PASSIVE_KEYS.contains(&k) => {}
             _ => cx.warn(c, format!("unknown parameter key {key} ignored")),
         }

@@ -131,6 +131,16 @@ pub struct FluidVelocityInit {
     pub onlypos: Option<(DVec3, DVec3)>,
 }
 
+/// `<initialize><boundnormal_set>` (DualSPHysics v5.4's JDsInitializeOp_BoundNormalSet): the
+/// normal, toward the wall's surface, given to the boundary particles of the listed mkbounds
+/// (all without a list) inside onlypos, when the run uses mDBC; ignored otherwise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundNormalInit {
+    pub mkbound: Option<Vec<u16>>,
+    pub normal: DVec3,
+    pub onlypos: Option<(DVec3, DVec3)>,
+}
+
 /// `<outputparts>` filter, kept as read; the solver refuses it until implemented.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputFilter {
@@ -180,6 +190,7 @@ pub struct Special {
     pub gauges: Vec<Gauge>,
     pub phases: Vec<Phase>,
     pub init_velocity: Vec<FluidVelocityInit>,
+    pub init_normals: Vec<BoundNormalInit>,
     /// `(from time, output interval)` pairs of `<timeout>`.
     pub timeout: Vec<(f64, f64)>,
     pub outputparts: Vec<OutputFilter>,
@@ -197,7 +208,7 @@ impl Special {
             match c.name.to_ascii_lowercase().as_str() {
                 "gauges" => s.gauges = read_gauges(cx, c)?,
                 "nnphases" => s.phases = read_phases(cx, c)?,
-                "initialize" => s.init_velocity = read_initialize(cx, c)?,
+                "initialize" => (s.init_velocity, s.init_normals) = read_initialize(cx, c)?,
                 "timeout" => {
                     for t in c.children_named("tout") {
                         s.timeout.push((cx.req_num(t, "time")?, cx.req_num(t, "timeout")?));
@@ -386,8 +397,9 @@ fn read_accinputs(cx: &mut Ctx, el: &Element) -> Result<Vec<AccInput>, CaseError
     Ok(out)
 }
 
-fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<Vec<FluidVelocityInit>, CaseError> {
+fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<(Vec<FluidVelocityInit>, Vec<BoundNormalInit>), CaseError> {
     let mut out = Vec::new();
+    let mut normals = Vec::new();
     for c in el.elements() {
         if !cx.active(c)? {
             continue;
@@ -414,8 +426,25 @@ fn read_initialize(cx: &mut Ctx, el: &Element) -> Result<Vec<FluidVelocityInit>,
                 let onlypos = cx.onlypos(c)?;
                 out.push(FluidVelocityInit { mkfluid, direction, profile, onlypos });
             }
-            other => cx.unsupported(c, format!("<initialize><{other}> (mDBC normals)"), Stage::Solver),
+            "boundnormal_set" => {
+                let mkbound = match c.attr("mkbound").map(str::trim).filter(|v| !v.is_empty()) {
+                    Some(raw) => Some(super::motion::mk_list(cx, c, raw)?),
+                    None => None,
+                };
+                let normal = cx.child_vec3(c, "normal")?.ok_or_else(|| cx.err(c, "<boundnormal_set> needs <normal x=.. y=.. z=..>"))?;
+                normals.push(BoundNormalInit { mkbound, normal, onlypos: cx.onlypos(c)? });
+            }
+            // DualSPHysics v5.4 stops on these with this advice (JDsInitialize::ReadXml); GenCase
+            // does not read <execution>, so only the run refuses.
+            "boundnormal_plane" | "boundnormal_sphere" | "boundnormal_cylinder" | "boundnormal_parts" => cx.unsupported(
+                c,
+                format!("<initialize><{}> (DualSPHysics v5.4 refuses it too: \"use the <casedef><normals> section of the XML\")", c.name),
+                Stage::Solver,
+            ),
+            // Other branches' options (boundnormal_curved): not DualSPHysics v5.4's, whose run
+            // stops on them; GenCase does not read them.
+            _ => cx.unsupported(c, format!("<initialize><{}> (not an initialisation of DualSPHysics v5.4: fluidvelocity, boundnormal_set)", c.name), Stage::Solver),
         }
     }
-    Ok(out)
+    Ok((out, normals))
 }

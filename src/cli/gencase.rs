@@ -30,7 +30,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> anyhow::Result<i32> {
-    let case = Case::load_dp(&a.def, a.dp)?;
+    let case = Case::load_as(&a.def, a.dp, Some(&a.out))?;
     for w in &case.warnings {
         eprintln!("{w}");
     }

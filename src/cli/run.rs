@@ -89,15 +89,18 @@ pub struct Args {
     /// CSV field separator: 0 `;` (default), 1 `,` (`-csvsep:1`).
     #[arg(long, value_name = "0|1")]
     pub csvsep: Option<u8>,
-    /// DBC boundaries (the default, and the only kind rsph has; accepted for scripts).
+    /// DBC walls, whatever the case's `Boundary` says.
     #[arg(long)]
     pub dbc: bool,
-    /// mDBC boundaries: refused (rsph has DBC only).
-    #[arg(long, num_args = 0..=1, default_missing_value = "1")]
-    pub mdbc: Option<String>,
-    /// mDBC with no-slip: refused (rsph has DBC only).
+    /// mDBC walls in their original mode (SlipMode 1), whatever the case's `Boundary` says.
+    #[arg(long)]
+    pub mdbc: bool,
+    /// mDBC with no-slip walls: refused (rsph has SlipMode 1 only).
     #[arg(long = "mdbc_noslip", num_args = 0..=1, default_missing_value = "1")]
     pub mdbc_noslip: Option<String>,
+    /// mDBC with free-slip walls: refused (rsph has SlipMode 1 only).
+    #[arg(long = "mdbc_freeslip", num_args = 0..=1, default_missing_value = "1")]
+    pub mdbc_freeslip: Option<String>,
     /// Number of threads (DualSPHysics' spelling).
     #[arg(long)]
     pub ompthreads: Option<usize>,
@@ -141,6 +144,12 @@ pub struct Args {
 impl Args {
     pub fn overrides(&self) -> Result<Overrides> {
         let mut o = Overrides { tmax: self.tmax, tout: self.tout, cfl: self.cfl, ddt: self.ddt, ddt_value: self.ddtvalue, ..Default::default() };
+        o.boundary = match (self.dbc, self.mdbc) {
+            (true, true) => bail!("-dbc and -mdbc are both given"),
+            (true, false) => Some(crate::scene::Boundary::Dbc),
+            (false, true) => Some(crate::scene::Boundary::Mdbc),
+            _ => None,
+        };
         if self.symplectic && self.verlet.is_some() {
             bail!("-symplectic and -verlet are both given");
         }
@@ -213,8 +222,8 @@ impl Args {
             Some(2) => StateFiles::Last,
             Some(v) => bail!("-svstate:{v}: use 0 (none), 1 (beside every Part) or 2 (beside the newest Part)"),
         };
-        if self.mdbc.is_some() || self.mdbc_noslip.is_some() {
-            bail!("unsupported: mDBC boundaries (-mdbc, -mdbc_noslip); rsph has DBC only");
+        if self.mdbc_noslip.is_some() || self.mdbc_freeslip.is_some() {
+            bail!("unsupported: mDBC no-slip and free-slip walls (-mdbc_noslip, -mdbc_freeslip); rsph has -mdbc (SlipMode 1) only");
         }
         if let Some(sv) = &self.sv {
             let s = &mut opt.save;

@@ -8,6 +8,7 @@ pub mod fill;
 pub mod freedraw;
 pub mod lattice;
 pub mod line;
+pub mod normals;
 pub mod output;
 pub mod raster;
 pub mod round;
@@ -250,6 +251,7 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
             }
             CmdKind::Print(t) => p.log.push(t.clone()),
             // Shape export: debug output, no particles change.
+            CmdKind::SetNormalInvert(on) => p.shapes.invert = *on,
             CmdKind::SetShapeMode(t) => p.shapes.mode = shapes::ShapeMode::parse(t).map_err(|m| CaseError::bad(cmd.at.clone(), m))?,
             CmdKind::ShapeOut { file, reset } => {
                 let (files, log) = p.shapes.shapeout(&p.canvas.lat, file, *reset);
@@ -263,7 +265,24 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
     let c = &p.canvas;
     let n = c.cells.iter().filter(|&&code| c.is_particle(code)).count() + c.free.len();
     budget.check_particles(n as u64).map_err(too_big)?;
-    let (particles, constants) = collect::collect(case, geo, &p.canvas)?;
+    let (mut particles, constants) = collect::collect(case, geo, &p.canvas)?;
+    if case.params.boundary == 2 || case.normals.is_some() {
+        // The case .bi4 of an mDBC case carries BoundNor (DualSPHysics v5.4 refuses to run
+        // mDBC without it), zero where <normals> gives none.
+        let nb = particles.nbound() as usize;
+        particles.bound_nor = vec![[0.0; 3]; nb];
+        if let Some(g) = case.normals.as_ref().and_then(|n| n.geometry.as_ref()) {
+            let polys = normals_surface(case, g, &shape_files)?;
+            let dist = g.distanceh * constants.h;
+            let (nor, t) = normals::from_surface(&polys, &particles.pos[..nb], dist);
+            particles.bound_nor = nor;
+            p.log.push(format!("Normals: {nb} boundary particles, {} faces of {} (distance {}x H = {dist})", t.faces, g.file, g.distanceh));
+            p.log.push(format!("  computed {} candidate normals; particles without a normal: {}/{nb}", t.evaluated, t.zero));
+            if t.zero > 0 {
+                p.warnings.push(Warning { at: g.at.clone(), msg: format!("{} of {nb} boundary particles have no normal (none is within {}h behind a face of {})", t.zero, g.distanceh, g.file) });
+            }
+        }
+    }
     for (sel, at) in &p.painted {
         let (fluid, k) = match *sel {
             MkSel::Fluid(k) => (true, k),
@@ -286,6 +305,21 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
         warnings: p.warnings,
         seconds: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// The polygons of the surface `<normals>` names: a `<shapeout>` of this run
+/// (`[CaseName]_<file>`, as GenCase writes it beside the case output), else a VTK file in
+/// the output folder, where GenCase opens it.
+fn normals_surface(case: &Case, g: &crate::case::NorGeometry, shapes: &[shapes::ShapeFile]) -> Result<Vec<Vec<glam::DVec3>>, CaseError> {
+    if let Some(sf) = shapes.iter().find(|sf| format!("{}_{}", case.name, sf.name) == g.file) {
+        let m = &sf.mesh;
+        return Ok(m.cells.iter().filter(|c| c.len() >= 3).map(|c| c.iter().map(|&i| m.points[i as usize]).collect()).collect());
+    }
+    let path = case.out_dir.join(&g.file);
+    if !path.exists() {
+        return Err(CaseError::bad(g.at.clone(), format!("<normals>: {} is neither a <shapeout> of case {} nor a file in its output folder ({}), where GenCase looks for it", g.file, case.name, path.display())));
+    }
+    vtkmesh::read_vtk_polys(&path).map_err(|m| CaseError::bad(g.at.clone(), m))
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use super::Generated;
 use crate::case::xml::{write_element, Attr, Element};
 use crate::case::{Case, Constants};
+use crate::io::bi4::{Array, ArrayData};
 use crate::io::partdata::{write_part, PartData, PartHeader};
 use crate::io::vtk::{write_points, VtkArray, VtkData};
 use crate::particles::{BlockKind, ParticleSet};
@@ -190,6 +191,7 @@ pub fn case_part(case: &Case, g: &Generated) -> PartData {
         pos: ps.pos.clone(),
         vel: ps.vel.clone(),
         rhop: ps.rhop.clone(),
+        extra: if ps.bound_nor.is_empty() { Vec::new() } else { vec![Array::new("BoundNor", ArrayData::Float3(ps.bound_nor.clone()))] },
         ..Default::default()
     }
 }

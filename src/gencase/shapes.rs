@@ -137,6 +137,9 @@ pub struct ShapeFile {
 #[derive(Debug, Clone, Default)]
 pub struct ShapeRecord {
     pub mode: ShapeMode,
+    /// `setnormalinvert`: GenCase v5.4 records every shape drawn meanwhile with its vertex
+    /// order reversed (all ten kinds of shape of a probe case, boxes to triangles).
+    pub invert: bool,
     pub shapes: Vec<Outline>,
 }
 
@@ -146,9 +149,13 @@ impl ShapeRecord {
         if !self.mode.records(sel) {
             return Ok(());
         }
-        let polys = outline(lat, mat, shape).map_err(|e| CaseError::bad(at.clone(), e))?;
+        let mut polys = outline(lat, mat, shape).map_err(|e| CaseError::bad(at.clone(), e))?;
+        let mut dp_polys = dp_outline(lat, mat, shape);
+        if self.invert {
+            polys.iter_mut().chain(dp_polys.iter_mut().flatten()).for_each(|v| v.reverse());
+        }
         if !polys.is_empty() {
-            self.shapes.push(Outline { sel, polys, dp_polys: dp_outline(lat, mat, shape) });
+            self.shapes.push(Outline { sel, polys, dp_polys });
         }
         Ok(())
     }
@@ -508,7 +515,7 @@ mod tests {
     #[test]
     fn open_box_is_five_quads_on_eight_points() {
         // 01_Dambreak3D: FileShapes> Box_Dp.vtk  shapes:5  points:8 (the fluid box left out).
-        let mut r = ShapeRecord { mode: ShapeMode::parse("dp | bound").unwrap(), shapes: vec![] };
+        let mut r = ShapeRecord { mode: ShapeMode::parse("dp | bound").unwrap(), ..Default::default() };
         let m = MatrixState::default();
         let solid = Shape::Box { fill: BoxFill { solid: true, ..Default::default() }, min: DVec3::ZERO, size: DVec3::ONE, layers: vec![] };
         r.draw(&lat(), &m, MkSel::Fluid(0), &solid, &at()).unwrap();
@@ -518,7 +525,7 @@ mod tests {
 
     #[test]
     fn reset_and_empty() {
-        let mut r = ShapeRecord { mode: ShapeMode::parse("actual | bound").unwrap(), shapes: vec![] };
+        let mut r = ShapeRecord { mode: ShapeMode::parse("actual | bound").unwrap(), ..Default::default() };
         let m = MatrixState::default();
         r.draw(&lat(), &m, MkSel::Bound(0), &open_tank(), &at()).unwrap();
         // reset="false" keeps the record, the default clears it.

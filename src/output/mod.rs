@@ -9,6 +9,7 @@ pub mod csv;
 pub mod dtinfo;
 pub mod format;
 pub mod memory;
+pub mod normals;
 pub mod parts;
 pub mod runlog;
 

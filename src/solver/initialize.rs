@@ -3,8 +3,10 @@
 //! (v5.4, facts read off JDsInitialize.cpp): v = |v(z)|·direction/|direction| for the fluid of
 //! the listed mks (all without a list) inside onlypos, with |v(z)| uniform, linear through
 //! (z, v) and (z2, v2), or the parabola through three points — in single precision, as there.
+//! And `<boundnormal_set>` (JDsInitializeOp_BoundNormalSet): the mDBC normal of the boundary
+//! particles of the listed mkbounds inside onlypos, as given.
 
-use crate::case::special::{FluidVelocityInit, VelocityProfile};
+use crate::case::special::{BoundNormalInit, FluidVelocityInit, VelocityProfile};
 use crate::particles::{IdRanges, ParticleSet};
 
 #[derive(Debug, Clone)]
@@ -70,6 +72,34 @@ impl InitVelocity {
             let v = a * z * z + b * z + c;
             vel[i] = self.dir.map(|d| d * v);
             vel_m[i] = vel[i];
+        }
+    }
+}
+
+/// `<boundnormal_set>` resolved to the particles' ids.
+#[derive(Debug, Clone)]
+pub struct InitNormal {
+    pub ids: IdRanges,
+    normal: [f32; 3],
+    onlypos: Option<([f64; 3], [f64; 3])>,
+    pub text: String,
+}
+
+impl InitNormal {
+    pub fn new(def: &BoundNormalInit, ps: &ParticleSet) -> InitNormal {
+        let ids = ps.blocks.bound_ids(|m| def.mkbound.as_ref().is_none_or(|l| l.contains(&m)));
+        let n = def.normal.as_vec3().to_array();
+        let mks = def.mkbound.as_ref().map_or("ALL".to_string(), |l| l.iter().map(u16::to_string).collect::<Vec<_>>().join(","));
+        InitNormal { ids, normal: n, onlypos: def.onlypos.map(|(a, b)| (a.to_array(), b.to_array())), text: format!("BoundNormalSet  MkBound: {mks}  Normal: ({},{},{})", n[0], n[1], n[2]) }
+    }
+
+    /// Sets the normal of the selected particles of a boundary group.
+    pub fn apply(&self, idp: &[u32], pos: &[[f64; 3]], nor: &mut [[f32; 3]]) {
+        for i in 0..idp.len() {
+            let inside = self.onlypos.is_none_or(|(lo, hi)| (0..3).all(|k| lo[k] <= pos[i][k] && pos[i][k] <= hi[k]));
+            if self.ids.contains(idp[i]) && inside {
+                nor[i] = self.normal;
+            }
         }
     }
 }

@@ -21,6 +21,7 @@ pub mod forces;
 pub mod initialize;
 pub mod isa;
 pub mod kernel;
+pub mod mdbc;
 pub mod moving;
 pub mod multiphase;
 pub mod packed;
@@ -44,7 +45,7 @@ use rayon::prelude::*;
 
 use crate::io::partdata::PartPos;
 use crate::particles::{BlockKind, ParticleSet};
-use crate::scene::{Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
+use crate::scene::{Boundary, Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
 use cells::Grid;
 use ddt::{DdtTerm, Fourtakas, Molteni, NoDdt};
 use eos::Tait;
@@ -85,6 +86,9 @@ pub struct Group {
     pub grad: Vec<Sym>,
     /// Multiphase only (fluid group; empty otherwise): phase index per particle.
     pub phase: Vec<u8>,
+    /// mDBC only (boundary group; empty otherwise): the vector from each particle to its
+    /// ghost node, twice its normal to the wall's surface (zero: no normal, plain DBC).
+    pub nor: Vec<[f32; 3]>,
     /// Cells holding particles of the group, from its last sort.
     pub cells_used: usize,
 }
@@ -554,6 +558,11 @@ impl Solver {
     /// too, which would throw away the state being restarted), and a Symplectic run takes the
     /// Part's next dt.
     pub fn resume(scene: Scene, ps: ParticleSet, time: f64, symplectic_dt_pre: Option<f64>) -> Result<Solver> {
+        if scene.boundary == Boundary::Mdbc && scene.motion.is_some() {
+            // The case's normals are those of the walls at t = 0; DualSPHysics restarts from
+            // the turned ones it saves in PartExtra files, which rsph does not write yet.
+            bail!("unsupported: a -partbegin restart of an mDBC run with moving boundaries");
+        }
         let mut s = Self::build(scene, ps, false)?;
         s.time = time;
         if let Some(m) = &mut s.moving {
@@ -671,7 +680,16 @@ impl Solver {
         if scene.shifting.mode != ShiftMode::None {
             fluid.shift = vec![[0.0; 4]; fluid.len()];
         }
-        let bound = Group::from_set(&ps, |k| k != BlockKind::Fluid, None);
+        let mut bound = Group::from_set(&ps, |k| k != BlockKind::Fluid, None);
+        if scene.boundary == Boundary::Mdbc {
+            // JSph::ConfigBoundNormals: the normals given run to the wall's surface; the
+            // ghost node is twice as far. Scene::new has checked that some are non-zero.
+            bound.nor = bound.idp.iter().map(|&id| ps.bound_nor.get(id as usize).copied().unwrap_or([0.0; 3])).collect();
+            for n in &scene.init_normals {
+                n.apply(&bound.idp, &bound.pos, &mut bound.nor);
+            }
+            bound.nor.iter_mut().for_each(|n| *n = n.map(|v| v * 2.0));
+        }
         // The case's copy goes before the sorts and hot copies are made: with it the start
         // was the run's peak (46 bytes per particle over the solver's arrays).
         drop(ps);
@@ -944,6 +962,25 @@ impl Solver {
         }
     }
 
+    /// mDBC: the walls' density from the fluid at their ghost nodes, and their pressure from
+    /// it, before the interaction (of the Verlet step, of the Symplectic predictor).
+    fn mdbc_correction(&mut self) {
+        if self.scene.boundary != Boundary::Mdbc {
+            return;
+        }
+        let t0 = Instant::now();
+        let (h, d3) = (self.tc.h, self.scene.dim == Dim::D3);
+        let (ks2, mass, rho0) = (self.pc.ks2, self.pc.mass_fluid, self.scene.rho0 as f32);
+        match (self.scene.kernel, d3) {
+            (KernelKind::Wendland, false) => mdbc::correct::<false, _>(&Wendland::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
+            (KernelKind::Wendland, true) => mdbc::correct::<true, _>(&Wendland::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
+            (KernelKind::Cubic, false) => mdbc::correct::<false, _>(&Cubic::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
+            (KernelKind::Cubic, true) => mdbc::correct::<true, _>(&Cubic::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
+        }
+        build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
+        self.timers.pre_forces += t0.elapsed().as_secs_f64();
+    }
+
     fn shift_displacements(&mut self, dt: f64) -> bool {
         if self.scene.shifting.mode == ShiftMode::None {
             return false;
@@ -972,6 +1009,7 @@ impl Solver {
         self.follow_visco_time();
         let (dt, counts, eval) = match self.scene.step {
             StepAlgorithm::Verlet { euler_every } => {
+                self.mdbc_correction();
                 let c = self.interaction();
                 let eval = self.dt(&c, &mut modif, Undo::Nothing)?;
                 let dt = eval.dt.dt;
@@ -999,6 +1037,7 @@ impl Solver {
             }
             StepAlgorithm::Symplectic => {
                 let dt = self.dt_pre;
+                self.mdbc_correction();
                 let c1 = self.interaction();
                 let eval_p = self.dt(&c1, &mut modif, Undo::Nothing)?;
                 let dt_p = eval_p.dt.dt;
@@ -1078,7 +1117,7 @@ impl Solver {
             ("integrator memory", both(&|g| cap(&g.pos_m) + cap(&g.vel_m) + cap(&g.rho_m))),
             ("accelerations, drho/dt", both(&|g| cap(&g.ace) + cap(&g.ar))),
             ("shifting sums", both(&|g| cap(&g.shift))),
-            ("SPS stresses, phases", both(&|g| cap(&g.tau) + cap(&g.grad) + cap(&g.phase))),
+            ("SPS stresses, phases, mDBC normals", both(&|g| cap(&g.tau) + cap(&g.grad) + cap(&g.phase) + cap(&g.nor))),
             ("hot f32 copy", both(&|g| g.hot.bytes())),
             ("cell tables", both(&|g| cap(&g.begin)) + cap(&sc.cell) + cap(&sc.perm)),
             ("sort scratch", cap(&sc.buf)),
@@ -1234,6 +1273,10 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     let phased = !g.phase.is_empty();
     if phased {
         cells::permute_via(&mut g.phase, &s.perm, buf);
+    }
+    if !g.nor.is_empty() {
+        // Walls are never excluded: the normals need no truncation below.
+        cells::permute_via(&mut g.nor, &s.perm, buf);
     }
     for i in keep..g.len() {
         out.push(OutParticle { idp: g.idp[i], pos: g.pos[i], vel: g.vel[i], rho: g.rho[i], motive: g.motive[i] });

@@ -53,7 +53,14 @@ impl Moving {
             let mut d = match moves.iter().find(|m| m.0 == obj) {
                 None => DVec3::ZERO,
                 Some((_, StepMove::Linear(d))) => *d,
-                Some((_, StepMove::Matrix(m))) => m.transform_point3(p) - p,
+                Some((_, StepMove::Matrix(m))) => {
+                    // mDBC: the ghost node turns with the wall (JSphCpu::MoveMatBound).
+                    if let Some(n) = bd.nor.get_mut(i) {
+                        let g = m.transform_point3(p + DVec3::from_array(n.map(f64::from))) - m.transform_point3(p);
+                        *n = [g.x as f32, if self.d3 { g.y as f32 } else { 0.0 }, g.z as f32];
+                    }
+                    m.transform_point3(p) - p
+                }
             };
             if !self.d3 {
                 d.y = 0.0;

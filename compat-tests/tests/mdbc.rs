@@ -1,0 +1,126 @@
+//! mDBC walls (Boundary 2, SlipMode 1) on a 2D tank of still water, against the real
+//! DualSPHysics v5.4 run of the same particles and normals (compat-tests/data/mdbc_still2d,
+//! see PROVENANCE.md), and against hydrostatics: the wall pressure mDBC is there to fix.
+
+use std::path::{Path, PathBuf};
+
+use rsph::io::partdata::PartData;
+
+fn data() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/mdbc_still2d")
+}
+
+/// 435 wall particles, then 1,770 fluid.
+const NBOUND: u32 = 435;
+/// The initial surface: the top fluid particle (z = 0.30) plus dp/2.
+const SURFACE: f64 = 0.305;
+
+fn scratch(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rsph-mdbc-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn part(dir: &Path, k: u32) -> PartData {
+    PartData::read(dir.join(format!("Part_{k:04}.bi4"))).unwrap_or_else(|e| panic!("{}: Part {k}: {e:#}", dir.display()))
+}
+
+/// Mean pressure of the bottom wall's top layer (z = 0), away from the corners.
+fn bottom_pressure(pd: &PartData) -> f64 {
+    let h = &pd.header;
+    let (p, n) = compat_tests::wall_pressure(pd, NBOUND, 0.0, 0.1, 0.5, [h.rhop0, h.b, h.gamma]);
+    assert_eq!(n, 40, "bottom-layer particles x = 0.10 ... 0.49");
+    p
+}
+
+/// DualSPHysics' wall pressure series (dsph54_wall_pressure.csv): (time, p).
+fn dsph_wall_pressure() -> Vec<(f64, f64)> {
+    let (_, rows) = compat_tests::channel::read_table(&data().join("dsph54_wall_pressure.csv")).expect("DualSPHysics wall pressure");
+    rows.iter().map(|r| (r[0], r[1])).collect()
+}
+
+/// Mean of `f` over the Parts of the run folder `run` from `t0` on (a Part every 0.1 s).
+fn mean_from(run: &Path, t0: f64, f: impl Fn(&PartData) -> f64) -> f64 {
+    let dir = run.join("data");
+    let v: Vec<f64> = compat_tests::part_numbers(run).into_iter().map(|k| part(&dir, k)).filter(|p| p.time >= t0 - 1e-9).map(|p| f(&p)).collect();
+    assert!(!v.is_empty(), "no Part after {t0} s in {}", dir.display());
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+#[test]
+fn gencase_writes_the_mdbc_case_dualsphysics_ran() {
+    // The case files DualSPHysics ran are rsph gencase's output of TankMdbc_Def.xml: the same
+    // particles again, and a BoundNor array (zero: the normals come from <boundnormal_set>),
+    // without which DualSPHysics v5.4 refuses an mDBC run.
+    let out = scratch("gencase");
+    let def = data().join("TankMdbc_Def.xml");
+    assert_eq!(compat_tests::rsph_cli(&["gencase", def.to_str().unwrap(), out.join("TankMdbc").to_str().unwrap()]), 0);
+    let (a, b) = (PartData::read(out.join("TankMdbc.bi4")).unwrap(), PartData::read(data().join("TankMdbc.bi4")).unwrap());
+    assert_eq!((&a.idp, &a.pos, &a.rhop), (&b.idp, &b.pos, &b.rhop));
+    let nor = a.extra.iter().find(|x| x.name == "BoundNor").expect("BoundNor in the case .bi4");
+    assert_eq!(nor.data, rsph::io::bi4::ArrayData::Float3(vec![[0.0; 3]; NBOUND as usize]));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn mdbc_still_water_follows_dualsphysics() {
+    let out = scratch("still");
+    let case = data().join("TankMdbc");
+    assert_eq!(compat_tests::rsph_cli(&["run", case.to_str().unwrap(), out.to_str().unwrap(), "-ompthreads:2"]), 0);
+    let run_out = std::fs::read_to_string(out.join("Run.out")).unwrap();
+    assert!(run_out.contains("Boundary=\"mDBC\""), "the case's Boundary=2 is mDBC");
+    // The normals DualSPHysics writes at the start, for ParaView: the same files byte for byte.
+    for f in ["CfgInit_Normals.vtk", "CfgInit_NormalsGhost.vtk"] {
+        let (a, b) = (std::fs::read(out.join(f)).expect(f), std::fs::read(data().join("dsph54").join(f)).unwrap());
+        assert!(a == b, "{f} differs from DualSPHysics' ({} bytes against {})", a.len(), b.len());
+    }
+    let (ours, theirs) = (compat_tests::run_steps(&out.join("Run.out")), compat_tests::run_steps(&data().join("dsph54/Run.out")));
+    println!("steps to 2 s: rsph {ours}, DualSPHysics {theirs}");
+    assert_eq!(ours, theirs, "the two runs take the same steps");
+    // Same particles, same steps: positions stay together until the rounding differences of
+    // their sums (another cell order) grow; both runs then follow the same glide of the lattice.
+    let (od, dd) = (out.join("data"), data().join("dsph54/data"));
+    // With DBC walls the two part the same way on this tank (6e-4 m at 1.8 s).
+    for (k, tol) in [(5, 1e-5), (10, 1e-5), (15, 1e-4), (20, 3e-3)] {
+        let d = compat_tests::max_distance_by_id(&od.join(format!("Part_{k:04}.bi4")), &dd.join(format!("Part_{k:04}.bi4")));
+        println!("Part {k} (t = {:.1} s): largest distance rsph - DualSPHysics {d:.3e} m (bound {tol:e})", k as f64 * 0.1);
+        assert!(d < tol, "Part {k}: a particle is {d} m from DualSPHysics'");
+    }
+    // The wall pressure, against DualSPHysics' at the same Parts and against rho0 g H.
+    let ds = dsph_wall_pressure();
+    let rgh = 1000.0 * 9.81 * SURFACE;
+    for k in [5u32, 10, 15, 20] {
+        let p = bottom_pressure(&part(&od, k));
+        let q = ds.iter().find(|r| (r.0 - k as f64 * 0.1).abs() < 1e-3).expect("DualSPHysics Part time").1;
+        println!("t = {:.1} s: bottom wall pressure rsph {p:.1} Pa, DualSPHysics {q:.1} Pa, rho0 g H {rgh:.1} Pa", k as f64 * 0.1);
+        assert!((p - q).abs() < 1e-3 * rgh, "wall pressure {p} against DualSPHysics' {q}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// 10 s of still water on mDBC and on DBC walls (about 5 minutes on 2 cores: run with
+/// `cargo test --release -p compat-tests --test mdbc -- --ignored`).
+#[test]
+#[ignore]
+fn mdbc_wall_pressure_is_hydrostatic() {
+    let case = data().join("TankMdbc");
+    let rgh = 1000.0 * 9.81 * SURFACE;
+    // The column rings in its acoustic mode after the start; the second half is averaged.
+    let ds = dsph_wall_pressure();
+    let late: Vec<f64> = ds.iter().filter(|r| r.0 >= 5.0 - 1e-9).map(|r| r.1).collect();
+    let p_ds = late.iter().sum::<f64>() / late.len() as f64;
+    let mut got = Vec::new();
+    for (tag, flag) in [("mdbc10", "-mdbc"), ("dbc10", "-dbc")] {
+        let out = scratch(tag);
+        assert_eq!(compat_tests::rsph_cli(&["run", case.to_str().unwrap(), out.to_str().unwrap(), flag, "-tmax:10", "-ompthreads:2"]), 0);
+        got.push(mean_from(&out, 5.0, bottom_pressure));
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    let err = |p: f64| (p - rgh) / rgh * 100.0;
+    println!("bottom wall pressure, mean over 5-10 s, against rho0 g H = {rgh:.1} Pa:");
+    println!("  rsph mDBC         {:.1} Pa ({:+.2} %)", got[0], err(got[0]));
+    println!("  DualSPHysics mDBC {p_ds:.1} Pa ({:+.2} %)", err(p_ds));
+    println!("  rsph DBC          {:.1} Pa ({:+.2} %)", got[1], err(got[1]));
+    assert!(err(got[0]).abs() < 1.0 || err(got[0]).abs() <= err(p_ds).abs() + 0.1, "rsph's mDBC wall is {:.2} % off hydrostatic", err(got[0]));
+    assert!((got[0] - p_ds).abs() < 0.01 * rgh, "rsph's mDBC wall pressure {} against DualSPHysics' {p_ds}", got[0]);
+}

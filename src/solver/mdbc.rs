@@ -1,0 +1,237 @@
+//! Modified dynamic boundary conditions, the original mode (mDBC, `Boundary=2`, `SlipMode=1`,
+//! DualSPHysics v5.4's "DBC vel=0"): each wall particle with a normal gets its density from
+//! the fluid at its ghost node, the point mirrored through the wall's surface (the particle's
+//! position plus its normal, which runs to the ghost node: twice the distance to the surface).
+//! There the density and its gradient are interpolated with the first-order corrected SPH sum
+//! (the 3×3 moment matrix in 2D, 4×4 in 3D) and extrapolated back to the particle; where the
+//! matrix is nearly singular (|det| < 10⁻³) the Shepard-normalised density is used, and with no
+//! fluid at all the reference density. The wall velocity stays the imposed one and, between
+//! corrections, the density still follows the DBC continuity equation (`dbc.rs`).
+//!
+//! A. English, J.M. Domínguez, R. Vacondio, A.J.C. Crespo, P.K. Stansby, S.J. Lind, L. Chiapponi,
+//! M. Gómez-Gesteira, "Modified dynamic boundary conditions (mDBC) for general-purpose smoothed
+//! particle hydrodynamics (SPH): application to tank sloshing, dam break and fish pass
+//! problems", Computational Particle Mechanics 9 (2022) 1–15.
+//!
+//! The correction runs where DualSPHysics runs it: before the interaction of every Verlet step
+//! and of every Symplectic predictor (not the corrector, `JSphCpuSingle::MdbcBoundCorrection`).
+//! Distances are taken in f64 and rounded to f32, the density sums are f32 and the matrix is
+//! summed, inverted and applied in f64, as there.
+
+use rayon::prelude::*;
+
+use super::cells::Grid;
+use super::kernel::Kernel;
+use super::Group;
+
+/// |det A| below which the first-order correction is not trusted.
+const DET_LIMIT: f64 = 1e-3;
+
+/// Sets the density of every wall particle of `bd` that has a normal (`bd.nor`, non-zero) from
+/// the fluid `fl` around its ghost node. `ks2` is the squared support, `mass` the fluid
+/// particle mass, `rho0` the density given where no fluid is near.
+pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, mass: f32, rho0: f32, grid: &Grid, fl: &Group, bd: &mut Group) {
+    let support = ks2.sqrt();
+    let o = grid.origin;
+    let Group { pos, nor, rho, .. } = bd;
+    rho.par_iter_mut().zip(pos.par_iter()).zip(nor.par_iter()).with_min_len(256).for_each(|((r, p), n)| {
+        if *n == [0.0; 3] {
+            return;
+        }
+        let g = [p[0] + n[0] as f64, p[1] + n[1] as f64, p[2] + n[2] as f64];
+        let at = [(g[0] - o[0]) as f32, (g[1] - o[1]) as f32, (g[2] - o[2]) as f32];
+        let mut m = Moments::<D3>::default();
+        for (lo, hi) in grid.spans(at, support).ranges(&fl.begin) {
+            for j in lo..hi {
+                let q = fl.pos[j];
+                let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
+                let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if rr2 <= ks2 {
+                    m.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, mass, fl.rho[j]);
+                }
+            }
+        }
+        *r = m.extrapolate([-n[0], -n[1], -n[2]]).unwrap_or(rho0);
+    });
+}
+
+/// The sums at one ghost node: ρ = Σ m W, ∇ρ = Σ m ∇W and the moment matrix of the
+/// volume-weighted kernel and its gradient against the offsets (x, z in 2D; x, y, z in 3D).
+#[derive(Default)]
+struct Moments<const D3: bool> {
+    rho: f32,
+    grad: [f32; 3],
+    a: [[f64; 4]; 4],
+}
+
+impl<const D3: bool> Moments<D3> {
+    #[inline(always)]
+    fn add(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32) {
+        let f = [fac * d[0], fac * d[1], fac * d[2]];
+        self.rho += mass * w;
+        for k in 0..3 {
+            self.grad[k] += mass * f[k];
+        }
+        let vol = mass / rho_j;
+        // Rows: W, then each gradient component; columns: 1, then each offset component.
+        let rows = if D3 { [w * vol, f[0] * vol, f[1] * vol, f[2] * vol] } else { [w * vol, f[0] * vol, f[2] * vol, 0.0] };
+        let cols = if D3 { [1.0, d[0], d[1], d[2]] } else { [1.0, d[0], d[2], 0.0] };
+        let n = Self::N;
+        for (i, &rv) in rows.iter().enumerate().take(n) {
+            for (jc, &cv) in cols.iter().enumerate().take(n) {
+                // Σ dr·vW is summed as the f32 product, as DualSPHysics does.
+                self.a[i][jc] += if jc == 0 { rv as f64 } else { (cv * rv) as f64 };
+            }
+        }
+    }
+
+    const N: usize = if D3 { 4 } else { 3 };
+
+    /// The density at the wall particle, `back` being the vector from the ghost node to it;
+    /// `None` when no fluid was near.
+    fn extrapolate(&self, back: [f32; 3]) -> Option<f32> {
+        let n = Self::N;
+        let det = determinant(&self.a, n);
+        if det.abs() >= DET_LIMIT {
+            let inv = inverse(&self.a, n, det);
+            let rhs: [f64; 4] = if D3 {
+                [self.rho as f64, self.grad[0] as f64, self.grad[1] as f64, self.grad[2] as f64]
+            } else {
+                [self.rho as f64, self.grad[0] as f64, self.grad[2] as f64, 0.0]
+            };
+            let row = |i: usize| -> f64 { (0..n).map(|k| inv[i][k] * rhs[k]).sum() };
+            let rho_ghost = row(0) as f32;
+            let back = if D3 { [back[0], back[1], back[2]] } else { [back[0], back[2], 0.0] };
+            let mut r = rho_ghost;
+            for k in 0..n - 1 {
+                r += -(row(k + 1) as f32) * back[k];
+            }
+            Some(r)
+        } else if self.a[0][0] > 0.0 {
+            Some((self.rho as f64 / self.a[0][0]) as f32)
+        } else {
+            None
+        }
+    }
+}
+
+/// Determinant of the leading n×n block (n = 3 or 4), by cofactors along the first row.
+fn determinant(a: &[[f64; 4]; 4], n: usize) -> f64 {
+    if n == 3 {
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    } else {
+        (0..4).map(|j| a[0][j] * cofactor(a, 0, j)).sum()
+    }
+}
+
+/// Cofactor (i, j) of a 4×4 matrix.
+fn cofactor(a: &[[f64; 4]; 4], i: usize, j: usize) -> f64 {
+    let mut m = [[0.0; 4]; 4];
+    let (mut r, mut rr) = (0, 0);
+    while r < 4 {
+        if r != i {
+            let (mut c, mut cc) = (0, 0);
+            while c < 4 {
+                if c != j {
+                    m[rr][cc] = a[r][c];
+                    cc += 1;
+                }
+                c += 1;
+            }
+            rr += 1;
+        }
+        r += 1;
+    }
+    let s = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+    s * determinant(&m, 3)
+}
+
+/// Inverse of the leading n×n block by the adjugate.
+fn inverse(a: &[[f64; 4]; 4], n: usize, det: f64) -> [[f64; 4]; 4] {
+    let mut inv = [[0.0; 4]; 4];
+    if n == 3 {
+        let c = |i: usize, j: usize| -> f64 {
+            let (r0, r1) = ([1, 0, 0][i], [2, 2, 1][i]);
+            let (c0, c1) = ([1, 0, 0][j], [2, 2, 1][j]);
+            let s = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+            s * (a[r0][c0] * a[r1][c1] - a[r0][c1] * a[r1][c0])
+        };
+        for i in 0..3 {
+            for j in 0..3 {
+                inv[i][j] = c(j, i) / det;
+            }
+        }
+    } else {
+        for i in 0..4 {
+            for j in 0..4 {
+                inv[i][j] = cofactor(a, j, i) / det;
+            }
+        }
+    }
+    inv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_times_matrix_is_identity() {
+        let a = [[4.0, 1.0, 0.5, 0.2], [1.0, 3.0, 0.3, 0.1], [0.5, 0.3, 2.0, 0.7], [0.2, 0.1, 0.7, 5.0]];
+        for n in [3, 4] {
+            let det = determinant(&a, n);
+            let inv = inverse(&a, n, det);
+            for i in 0..n {
+                for j in 0..n {
+                    let p: f64 = (0..n).map(|k| a[i][k] * inv[k][j]).sum();
+                    assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12, "n={n} ({i},{j}) {p}");
+                }
+            }
+        }
+        assert!((determinant(&a, 3) - (4.0 * (6.0 - 0.09) - 1.0 * (2.0 - 0.15) + 0.5 * (0.3 - 1.5))).abs() < 1e-12);
+    }
+
+    /// A linear density field ρ = 1000 + 50 z sampled on a lattice is extrapolated exactly by
+    /// the first-order correction, wherever the ghost node sits inside the fluid; the
+    /// zeroth-order fallback is biased (this is what the correction is for).
+    #[test]
+    fn linear_density_is_extrapolated_exactly() {
+        use super::super::kernel::Wendland;
+        let (dp, h) = (0.01f64, 0.01f64 * 1.2 * 2f64.sqrt());
+        let k = Wendland::new(h, false);
+        let ks2 = ((2.0 * h) as f32).powi(2);
+        let rho_at = |z: f64| 1000.0 + 50.0 * z;
+        let ghost = [0.0f64, 0.0, 0.0];
+        // Fluid above z = -dp/2 (the wall surface at the ghost's mirror point is lower), the
+        // particle masses set so each carries the local density at volume dp².
+        let mut m = Moments::<false>::default();
+        let mut shepard = (0.0f64, 0.0f64);
+        for ix in -6..=6 {
+            for iz in -6..=6 {
+                let q = [ix as f64 * dp, 0.0, iz as f64 * dp];
+                if q[2] < -0.5 * dp {
+                    continue;
+                }
+                let d = [(ghost[0] - q[0]) as f32, 0.0, (ghost[2] - q[2]) as f32];
+                let rr2 = d[0] * d[0] + d[2] * d[2];
+                if rr2 <= ks2 {
+                    let rj = rho_at(q[2]) as f32;
+                    let mass = (rj as f64 * dp * dp) as f32;
+                    // One mass per particle here: add() takes it per call.
+                    m.add(k.w(rr2.sqrt()), k.fac(rr2), d, mass, rj);
+                    shepard.0 += (mass * k.w(rr2.sqrt())) as f64;
+                    shepard.1 += (k.w(rr2.sqrt()) * mass / rj) as f64;
+                }
+            }
+        }
+        // Back to a wall particle 1.5 dp below the ghost node.
+        let back = [0.0f32, 0.0, -(1.5 * dp) as f32];
+        let got = m.extrapolate(back).unwrap() as f64;
+        let want = rho_at(-1.5 * dp);
+        let zeroth = shepard.0 / shepard.1;
+        println!("extrapolated {got:.4}, exact {want:.4}, Shepard at the ghost {zeroth:.4}");
+        assert!((got - want).abs() < 2e-3, "first-order extrapolation {got} against {want}");
+        assert!((zeroth - want).abs() > 0.5, "the Shepard value would not need the correction");
+        assert_eq!(Moments::<false>::default().extrapolate(back), None);
+    }
+}
