@@ -93,11 +93,14 @@ impl From<Vec<MkBlock>> for Blocks {
 impl Blocks {
     /// The Idp ranges of the fluid blocks whose mkfluid `keep` accepts.
     pub fn fluid_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
-        IdRanges(self.iter().filter(|b| b.kind == BlockKind::Fluid && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+        self.ids(|b| b.kind == BlockKind::Fluid && keep(b.mktype))
     }
     /// The Idp ranges of the boundary blocks (fixed, moving, floating) whose mkbound `keep` takes.
     pub fn bound_ids(&self, keep: impl Fn(u16) -> bool) -> IdRanges {
-        IdRanges(self.iter().filter(|b| b.kind.is_bound() && keep(b.mktype)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
+        self.ids(|b| b.kind.is_bound() && keep(b.mktype))
+    }
+    fn ids(&self, take: impl Fn(&MkBlock) -> bool) -> IdRanges {
+        IdRanges(self.iter().filter(|b| take(b)).map(|b| (b.begin as u32, (b.begin + b.count) as u32)).collect())
     }
     pub fn count(&self, kind: BlockKind) -> u64 {
         self.iter().filter(|b| b.kind == kind).map(|b| b.count).sum()

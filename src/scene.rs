@@ -271,11 +271,8 @@ fn mdbc_normals(case: &Case, ps: &ParticleSet, ov: &Overrides, multiphase: bool,
     if ps.bound_nor.is_empty() && sets.is_empty() {
         bail!("{file}: no normal data for mDBC in the input (the .bi4 has no BoundNor and there is no <special><initialize><boundnormal_set>)");
     }
-    let mut nor = if ps.bound_nor.is_empty() { vec![[0.0; 3]; nb] } else { ps.bound_nor.clone() };
     let ids: Vec<u32> = (0..nb as u32).collect();
-    for s in &sets {
-        s.apply(&ids, &ps.pos[..nb], &mut nor);
-    }
+    let nor = crate::solver::initialize::bound_normals(&ps.bound_nor, &sets, &ids, &ps.pos[..nb]);
     let null = nor.iter().filter(|n| **n == [0.0; 3]).count();
     if null == nb {
         bail!("{file}: no valid normal vectors for using mDBC");
@@ -881,8 +878,7 @@ pub fn particles_with_blocks(blocks: impl Into<Blocks>, pd: &PartData) -> Result
     }
     // GenCase writes the normals of the boundary particles (ids 0..nbound, which lead a case
     // file) as `BoundNor`, one per boundary particle in file order.
-    if let Some(a) = pd.extra.iter().find(|a| a.name == "BoundNor") {
-        let crate::io::bi4::ArrayData::Float3(v) = &a.data else { bail!("BoundNor is not a float3 array") };
+    if let Some(v) = pd.bound_nor().map_err(anyhow::Error::msg)? {
         let nb = ps.nbound() as usize;
         if v.len() != nb {
             bail!("BoundNor has {} normals for {nb} boundary particles", v.len());

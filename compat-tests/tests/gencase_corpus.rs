@@ -95,8 +95,10 @@ fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> 
 /// The mDBC normals (`BoundNor`) of GenCase's case .bi4 against rsph's, by id; None when
 /// they agree within 1e-4 dp or GenCase wrote none.
 fn normals_differ(ours: &rsph::particles::ParticleSet, theirs: &PartData) -> Option<String> {
-    let arr = theirs.extra.iter().find(|a| a.name == "BoundNor")?;
-    let rsph::io::bi4::ArrayData::Float3(nor) = &arr.data else { return Some("GenCase's BoundNor is not float3".into()) };
+    let nor = match theirs.bound_nor() {
+        Ok(n) => n?,
+        Err(e) => return Some(format!("GenCase's {e}")),
+    };
     if ours.bound_nor.len() != nor.len() {
         return Some(format!("BoundNor: rsph {} normals, GenCase {}", ours.bound_nor.len(), nor.len()));
     }

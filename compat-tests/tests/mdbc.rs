@@ -57,8 +57,8 @@ fn gencase_writes_the_mdbc_case_dualsphysics_ran() {
     assert_eq!(compat_tests::rsph_cli(&["gencase", def.to_str().unwrap(), out.join("TankMdbc").to_str().unwrap()]), 0);
     let (a, b) = (PartData::read(out.join("TankMdbc.bi4")).unwrap(), PartData::read(data().join("TankMdbc.bi4")).unwrap());
     assert_eq!((&a.idp, &a.pos, &a.rhop), (&b.idp, &b.pos, &b.rhop));
-    let nor = a.extra.iter().find(|x| x.name == "BoundNor").expect("BoundNor in the case .bi4");
-    assert_eq!(nor.data, rsph::io::bi4::ArrayData::Float3(vec![[0.0; 3]; NBOUND as usize]));
+    let nor = a.bound_nor().unwrap().expect("BoundNor in the case .bi4");
+    assert_eq!(nor, vec![[0.0f32; 3]; NBOUND as usize]);
     let _ = std::fs::remove_dir_all(&out);
 }
 

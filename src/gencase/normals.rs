@@ -68,9 +68,9 @@ impl Face {
 
     /// The nearest point of the (convex, planar) face to `p`, how far outside the face the
     /// projection of `p` on its plane falls (0 inside) and whether it falls within the face,
-    /// off its edges; or None when the projection falls
-    /// outside an edge no other face shares (on it counts as inside): GenCase reaches round
-    /// a corner of the surface but not past its free border.
+    /// off its edges; or None when the projection falls outside an edge no other face shares
+    /// (on it counts as inside): GenCase reaches round a corner of the surface but not past
+    /// its free border.
     fn nearest(&self, p: DVec3, tol: f64) -> Option<(DVec3, f64, bool)> {
         let q = p - (p - self.v[0]).dot(self.n) * self.n;
         let m = self.v.len();

@@ -229,6 +229,18 @@ impl PartData {
         self.idp.len()
     }
 
+    /// GenCase's mDBC normals (`BoundNor`, one float3 per boundary particle in file order), if
+    /// the file has them.
+    pub fn bound_nor(&self) -> std::result::Result<Option<&[[f32; 3]]>, String> {
+        match self.extra.iter().find(|a| a.name == "BoundNor") {
+            None => Ok(None),
+            Some(a) => match &a.data {
+                ArrayData::Float3(v) => Ok(Some(v)),
+                _ => Err("BoundNor is not a float3 array".into()),
+            },
+        }
+    }
+
     /// The root item as GenCase / the solver write it: header values, then `PART_NNNN` with Cpart, TimeStep,
     /// Npok, Nout, Step, RunTime, DomainMin, DomainMax, the extra values, and arrays Idp, Pos|Posd, Vel,
     /// Rhop, extra arrays. `pos_double` selects `Posd` (GenCase, SavePosDouble=1) over `Pos` (solver default).

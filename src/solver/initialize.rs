@@ -76,6 +76,17 @@ impl InitVelocity {
     }
 }
 
+/// The normals of the boundary particles `idp` at `pos` (to the wall's surface): the case
+/// file's (`given`, indexed by id; zero where it has none) with the `<boundnormal_set>`s
+/// applied in order, as JSph::ConfigBoundNormals takes them.
+pub fn bound_normals(given: &[[f32; 3]], sets: &[InitNormal], idp: &[u32], pos: &[[f64; 3]]) -> Vec<[f32; 3]> {
+    let mut nor: Vec<[f32; 3]> = idp.iter().map(|&id| given.get(id as usize).copied().unwrap_or([0.0; 3])).collect();
+    for s in sets {
+        s.apply(idp, pos, &mut nor);
+    }
+    nor
+}
+
 /// `<boundnormal_set>` resolved to the particles' ids.
 #[derive(Debug, Clone)]
 pub struct InitNormal {

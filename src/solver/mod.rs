@@ -684,11 +684,7 @@ impl Solver {
         if scene.boundary == Boundary::Mdbc {
             // JSph::ConfigBoundNormals: the normals given run to the wall's surface; the
             // ghost node is twice as far. Scene::new has checked that some are non-zero.
-            bound.nor = bound.idp.iter().map(|&id| ps.bound_nor.get(id as usize).copied().unwrap_or([0.0; 3])).collect();
-            for n in &scene.init_normals {
-                n.apply(&bound.idp, &bound.pos, &mut bound.nor);
-            }
-            bound.nor.iter_mut().for_each(|n| *n = n.map(|v| v * 2.0));
+            bound.nor = initialize::bound_normals(&ps.bound_nor, &scene.init_normals, &bound.idp, &bound.pos).into_iter().map(|n| n.map(|v| v * 2.0)).collect();
         }
         // The case's copy goes before the sorts and hot copies are made: with it the start
         // was the run's peak (46 bytes per particle over the solver's arrays).
