@@ -20,6 +20,9 @@ pub trait DdtTerm: Copy + Send + Sync + 'static {
     /// of at most 1.2 MassFluid, as DualSPHysics' DELTA_HEAVYFLOATING has it; Fourtakas' skips
     /// floating neighbours instead).
     const FLOAT_SWITCHES_OFF: bool;
+    /// A boundary neighbour adds its own term (Molteni's with mDBC walls, whose density is
+    /// the fluid's at the ghost node: DualSPHysics switches it off only for `BC_DBC`).
+    const BOUND_ADDS: bool = false;
     /// Contribution of fluid neighbour b to dρ_a/dt. `drz` = z_a − z_b, `irr` = 1/(r²+η²),
     /// `dot3` = r_ab·∇W, `irho_b` = 1/ρ_b.
     fn pair(&self, rho_a: f32, rho_b: f32, irho_b: f32, drz: f32, irr: f32, dot3: f32, mass: f32) -> f32;
@@ -53,6 +56,23 @@ impl DdtTerm for Molteni {
     fn pair(&self, rho_a: f32, _rho_b: f32, irho_b: f32, _drz: f32, irr: f32, dot3: f32, mass: f32) -> f32 {
         let visc_densi = self.khc * (rho_a * irho_b - 1.0) * irr;
         visc_densi * dot3 * mass
+    }
+}
+
+/// Molteni's term next to mDBC walls: the walls take part with their ghost-node density and
+/// MassBound instead of switching the term off (JSphCpu::InteractionForcesFluid, `deltap1`
+/// only cancelled for `TBoundary==BC_DBC`).
+#[derive(Debug, Clone, Copy)]
+pub struct MolteniMdbc(pub Molteni);
+
+impl DdtTerm for MolteniMdbc {
+    const ACTIVE: bool = true;
+    const BOUND_SWITCHES_OFF: bool = false;
+    const FLOAT_SWITCHES_OFF: bool = true;
+    const BOUND_ADDS: bool = true;
+    #[inline(always)]
+    fn pair(&self, rho_a: f32, rho_b: f32, irho_b: f32, drz: f32, irr: f32, dot3: f32, mass: f32) -> f32 {
+        self.0.pair(rho_a, rho_b, irho_b, drz, irr, dot3, mass)
     }
 }
 

@@ -271,7 +271,7 @@ fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S:
         // Continuity.
         c.ar[k] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
         let drfr = fac * rr2;
-        if D::ACTIVE && fluid {
+        if D::ACTIVE && (fluid || (bound && D::BOUND_ADDS)) {
             c.delta[k] = t.ddt.pair(me.rho, rho_b, irho_b, dz, irr, drfr, mass);
         }
         if sh_on {
@@ -302,7 +302,7 @@ fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S:
     }
     acc.ace[2] += lane_sum(&c.ace[2], np);
     acc.ar += lane_sum(&c.ar, np);
-    if D::ACTIVE && fluid {
+    if D::ACTIVE && (fluid || (bound && D::BOUND_ADDS)) {
         acc.delta += lane_sum(&c.delta, np);
     }
     acc.visc = acc.visc.max(lane_max(&c.visc, np));

@@ -48,7 +48,7 @@ use crate::io::partdata::PartPos;
 use crate::particles::{BlockKind, ParticleSet};
 use crate::scene::{Boundary, Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
 use cells::Grid;
-use ddt::{DdtTerm, Fourtakas, Molteni, NoDdt};
+use ddt::{DdtTerm, Fourtakas, Molteni, MolteniMdbc, NoDdt};
 use eos::Tait;
 use divergence::{Culprit, Divergence, Kept, Trigger};
 use exclusion::{Limits, OutParticle, DIVERGED, NON_POSITIVE_DENSITY, NOT_FINITE, TOO_FAST};
@@ -314,6 +314,11 @@ impl Make for Molteni {
         Molteni { khc: c.ddt_khc as f32, eta2: c.eta2 as f32 }
     }
 }
+impl Make for MolteniMdbc {
+    fn make(c: &TermConsts) -> Self {
+        MolteniMdbc(Molteni::make(c))
+    }
+}
 impl<const F: bool> Make for Fourtakas<F> {
     fn make(c: &TermConsts) -> Self {
         Fourtakas { khc: c.ddt_khc as f32, eta2: c.eta2 as f32, gz: c.ddt_gz as f32, rho0: c.rho0 as f32, inv_gamma: (1.0 / c.gamma) as f32 }
@@ -476,6 +481,7 @@ fn pick_s<I: Isa, const D3: bool, K: Kernel, V: ViscoTerm + Make, D: DdtTerm + M
 fn pick_d<I: Isa, const D3: bool, K: Kernel, V: ViscoTerm + Make>(s: &Scene) -> InteractFn {
     match s.ddt {
         Ddt::None => pick_s::<I, D3, K, V, NoDdt>(s),
+        Ddt::Molteni if s.boundary == Boundary::Mdbc => pick_s::<I, D3, K, V, MolteniMdbc>(s),
         Ddt::Molteni => pick_s::<I, D3, K, V, Molteni>(s),
         Ddt::Fourtakas => pick_s::<I, D3, K, V, Fourtakas<false>>(s),
         Ddt::FourtakasFull => pick_s::<I, D3, K, V, Fourtakas<true>>(s),
