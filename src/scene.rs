@@ -167,8 +167,10 @@ pub struct Overrides {
     pub shifting: Option<ShiftMode>,
     pub rhop_out: Option<(f64, f64)>,
     pub hbp_law: Option<HbpLaw>,
-    /// `-dbc`, `-mdbc`.
+    /// `-dbc`, `-mdbc`, `-mdbc_noslip`, `-mdbc_freeslip`.
     pub boundary: Option<Boundary>,
+    /// The slip mode `-mdbc*` gives (with `boundary` Mdbc).
+    pub slip: Option<Slip>,
 }
 
 /// The wall treatment (`Boundary`).
@@ -176,8 +178,30 @@ pub struct Overrides {
 pub enum Boundary {
     /// Dynamic boundary conditions (`dbc.rs`).
     Dbc,
-    /// Modified DBC, its original mode (SlipMode 1, `mdbc.rs`).
+    /// Modified DBC (`mdbc.rs`), in one of its slip modes ([`Slip`]).
     Mdbc,
+}
+
+/// mDBC's `SlipMode`: what the wall particles' velocity is (DualSPHysics v5.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slip {
+    /// 1, "DBC vel=0": the imposed velocity; the density by the first-order extrapolation.
+    Vel0,
+    /// 2, "No-slip": the ghost node's velocity mirrored through the wall's.
+    NoSlip,
+    /// 3, "Free-slip": the ghost node's velocity.
+    FreeSlip,
+}
+
+impl Slip {
+    /// DualSPHysics' name (JSph::GetSlipName).
+    pub fn name(self) -> &'static str {
+        match self {
+            Slip::Vel0 => "DBC vel=0",
+            Slip::NoSlip => "No-slip",
+            Slip::FreeSlip => "Free-slip",
+        }
+    }
 }
 
 /// Everything the solver and the writers need, resolved.
@@ -244,6 +268,8 @@ pub struct Scene {
     pub gauges: Vec<crate::gauges::GaugeConfig>,
     /// Non-Newtonian phases (None: the Newtonian solver, which pays nothing for them).
     pub multiphase: Option<MultiPhase>,
+    /// mDBC's slip mode (Vel0 with DBC walls, where it means nothing).
+    pub slip: Slip,
     /// Imposed boundary motion (None: no moving particles, the boundary is sorted once).
     pub motion: Option<SceneMotion>,
     pub boundary: Boundary,
@@ -316,12 +342,11 @@ fn floating(case: &Case, ps: &ParticleSet, u: &FloatingUse) -> Result<Option<Sce
 /// (JSph::ConfigBoundNormals): SlipMode 1, normals in the input or from
 /// `<boundnormal_set>`, at least one boundary particle with a normal; the count of those
 /// without one goes to Run.out. Returns the resolved `<boundnormal_set>`s.
-fn mdbc_normals(case: &Case, ps: &ParticleSet, ov: &Overrides, multiphase: bool, periodic: &[Option<[f64; 3]>; 3], notes: &mut Vec<String>) -> Result<Vec<crate::solver::initialize::InitNormal>> {
+fn mdbc_normals(case: &Case, ps: &ParticleSet, slip: Slip, multiphase: bool, periodic: &[Option<[f64; 3]>; 3], notes: &mut Vec<String>) -> Result<Vec<crate::solver::initialize::InitNormal>> {
     let file = case.file.display();
     let p = &case.params;
-    if ov.boundary.is_none() && p.slip_mode != 1 {
-        let name = if p.slip_mode == 2 { "no-slip" } else { "free-slip" };
-        bail!("{file}: unsupported: mDBC SlipMode={} ({name}); rsph has SlipMode 1 (DBC velocity) only", p.slip_mode);
+    if slip != Slip::Vel0 && p.no_penetration {
+        bail!("{file}: unsupported: mDBC NoPenetration=true (the penetration control of v5.4); rsph has SlipMode 2 and 3 without it");
     }
     if multiphase {
         bail!("{file}: unsupported: mDBC walls with <nnphases>");
@@ -413,6 +438,16 @@ impl Scene {
     pub fn new(case: &Case, constants: &Constants, particles: &ParticleSet, ov: &Overrides) -> Result<Scene> {
         let p = &case.params;
         let boundary = ov.boundary.unwrap_or(if p.boundary == 2 { Boundary::Mdbc } else { Boundary::Dbc });
+        let slip = match (boundary, ov.slip) {
+            (Boundary::Dbc, _) => Slip::Vel0,
+            (Boundary::Mdbc, Some(s)) => s,
+            (Boundary::Mdbc, None) => match p.slip_mode {
+                1 => Slip::Vel0,
+                2 => Slip::NoSlip,
+                3 => Slip::FreeSlip,
+                v => bail!("{}: SlipMode={v}: slip mode is not valid (1: DBC vel=0, 2: no-slip, 3: free-slip)", case.file.display()),
+            },
+        };
         p.check_required().map_err(|e| anyhow!("{e}"))?;
         if let Some(u) = case.blockers(Stage::Solver).next() {
             return Err(anyhow!("{}", u.to_error()));
@@ -543,7 +578,12 @@ impl Scene {
                 }
                 Vec::new()
             }
-            Boundary::Mdbc => mdbc_normals(case, particles, ov, multiphase.is_some(), &periodic, &mut notes)?,
+            Boundary::Mdbc => {
+                if slip != Slip::Vel0 && motion.is_some() {
+                    bail!("{}: unsupported: mDBC SlipMode {} with moving boundaries (the walls' acceleration in the pressure cloning)", case.file.display(), slip.name());
+                }
+                mdbc_normals(case, particles, slip, multiphase.is_some(), &periodic, &mut notes)?
+            }
         };
         let floating = floating(case, particles, &FloatingUse { boundary, shifting: shift_mode, multiphase: multiphase.is_some(), periodic: periodic.iter().any(Option::is_some), massfluid: c.massfluid })?;
         if !case.special.outputparts.is_empty() {
@@ -606,6 +646,7 @@ impl Scene {
             multiphase,
             motion,
             boundary,
+            slip,
             floating,
         })
     }
@@ -642,8 +683,9 @@ impl Scene {
     /// `Case - 2D - DBC - Verlet - (40) - Wendland - Visco_Artificial(0.02b1) - DDT2(0.1) - RhopOut(700-1300)`.
     pub fn config_string(&self) -> String {
         let bc = match self.boundary {
-            Boundary::Dbc => "DBC",
-            Boundary::Mdbc => "mDBC(DBC vel=0)",
+            Boundary::Mdbc if self.slip == Slip::Vel0 => "mDBC(DBC vel=0)".to_string(),
+            Boundary::Mdbc => format!("mDBC({} - Corrector)", self.slip.name()),
+            Boundary::Dbc => "DBC".to_string(),
         };
         let mut s = format!("{} - {} - {bc}", self.case_name, if self.dim == Dim::D2 { "2D" } else { "3D" });
         match self.step {
@@ -749,7 +791,12 @@ impl fmt::Display for Scene {
         writeln!(f, "Dimension={}", if self.dim == Dim::D2 { "2D" } else { "3D" })?;
         match self.boundary {
             Boundary::Dbc => writeln!(f, "Boundary=\"DBC\" (Crespo et al. 2007)")?,
-            Boundary::Mdbc => writeln!(f, "Boundary=\"mDBC\" (English et al. 2022)\n  SlipMode=\"DBC vel=0\"\n  mDBC-Corrector=False\n  No Penetration=False")?,
+            Boundary::Mdbc => writeln!(
+                f,
+                "Boundary=\"mDBC\" (English et al. 2022)\n  SlipMode=\"{}\"\n  mDBC-Corrector={}\n  No Penetration=False",
+                self.slip.name(),
+                if self.slip == Slip::Vel0 { "False" } else { "True" }
+            )?,
         }
         for n in &self.init_normals {
             writeln!(f, "Initialize: {}", n.text)?;

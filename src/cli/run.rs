@@ -95,11 +95,11 @@ pub struct Args {
     /// mDBC walls in their original mode (SlipMode 1), whatever the case's `Boundary` says.
     #[arg(long)]
     pub mdbc: bool,
-    /// mDBC with no-slip walls: refused (rsph has SlipMode 1 only).
-    #[arg(long = "mdbc_noslip", num_args = 0..=1, default_missing_value = "1")]
+    /// mDBC with no-slip walls (SlipMode 2); `:1` (the penetration control) is refused.
+    #[arg(long = "mdbc_noslip", num_args = 0..=1, default_missing_value = "0")]
     pub mdbc_noslip: Option<String>,
-    /// mDBC with free-slip walls: refused (rsph has SlipMode 1 only).
-    #[arg(long = "mdbc_freeslip", num_args = 0..=1, default_missing_value = "1")]
+    /// mDBC with free-slip walls (SlipMode 3); `:1` (the penetration control) is refused.
+    #[arg(long = "mdbc_freeslip", num_args = 0..=1, default_missing_value = "0")]
     pub mdbc_freeslip: Option<String>,
     /// Number of threads (DualSPHysics' spelling).
     #[arg(long)]
@@ -144,12 +144,22 @@ pub struct Args {
 impl Args {
     pub fn overrides(&self) -> Result<Overrides> {
         let mut o = Overrides { tmax: self.tmax, tout: self.tout, cfl: self.cfl, ddt: self.ddt, ddt_value: self.ddtvalue, ..Default::default() };
-        o.boundary = match (self.dbc, self.mdbc) {
-            (true, true) => bail!("-dbc and -mdbc are both given"),
-            (true, false) => Some(crate::scene::Boundary::Dbc),
-            (false, true) => Some(crate::scene::Boundary::Mdbc),
-            _ => None,
-        };
+        use crate::scene::{Boundary, Slip};
+        let walls = [(self.dbc, None), (self.mdbc, Some(Slip::Vel0)), (self.mdbc_noslip.is_some(), Some(Slip::NoSlip)), (self.mdbc_freeslip.is_some(), Some(Slip::FreeSlip))];
+        if walls.iter().filter(|w| w.0).count() > 1 {
+            bail!("more than one of -dbc, -mdbc, -mdbc_noslip, -mdbc_freeslip is given");
+        }
+        if let Some((_, slip)) = walls.iter().find(|w| w.0) {
+            o.boundary = Some(if slip.is_some() { Boundary::Mdbc } else { Boundary::Dbc });
+            o.slip = *slip;
+        }
+        for (opt, v) in [("-mdbc_noslip", &self.mdbc_noslip), ("-mdbc_freeslip", &self.mdbc_freeslip)] {
+            if let Some(x) = v {
+                if x != "0" {
+                    bail!("unsupported: {opt}:{x}: the mDBC penetration control (nopen) of DualSPHysics v5.4");
+                }
+            }
+        }
         if self.symplectic && self.verlet.is_some() {
             bail!("-symplectic and -verlet are both given");
         }
@@ -222,9 +232,6 @@ impl Args {
             Some(2) => StateFiles::Last,
             Some(v) => bail!("-svstate:{v}: use 0 (none), 1 (beside every Part) or 2 (beside the newest Part)"),
         };
-        if self.mdbc_noslip.is_some() || self.mdbc_freeslip.is_some() {
-            bail!("unsupported: mDBC no-slip and free-slip walls (-mdbc_noslip, -mdbc_freeslip); rsph has -mdbc (SlipMode 1) only");
-        }
         if let Some(sv) = &self.sv {
             let s = &mut opt.save;
             for tok in sv.split(',').map(|t| t.trim().to_ascii_lowercase()).filter(|t| !t.is_empty()) {

@@ -340,12 +340,14 @@ pub struct Contrib {
     pub sh: [[f32; BATCH]; 4],
     pub grad: [[f32; BATCH]; 6],
     pub tau: [[f32; BATCH]; 6],
+    /// Slip-mode mDBC walls: each neighbour's mass and tangential velocity.
+    pub wall: [[f32; BATCH]; 4],
 }
 
 impl Contrib {
     pub fn new() -> Contrib {
         let z = [0.0f32; BATCH];
-        Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6] }
+        Contrib { ace: [z; 3], ar: z, delta: z, visc: z, sh: [z; 4], grad: [z; 6], tau: [z; 6], wall: [z; 4] }
     }
 }
 

@@ -52,12 +52,19 @@ pub struct Hot {
     /// pass's they are ([`super::packed`]).
     pub rec: Vec<Rec>,
     pub rec_layout: Layout,
+    /// mDBC no-slip/free-slip walls only (boundary group; empty otherwise): the mass the fluid
+    /// sums each wall particle with (0 where it is switched off) and the tangential velocity
+    /// of its viscous terms ([`super::mdbc::correct_slip`]).
+    pub wmass: Vec<f32>,
+    pub tvx: Vec<f32>,
+    pub tvy: Vec<f32>,
+    pub tvz: Vec<f32>,
 }
 
 impl Hot {
     /// Bytes held (capacity), for the memory report.
     pub fn bytes(&self) -> usize {
-        let f = [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.rho, &self.irho, &self.press, &self.tens, &self.eta];
+        let f = [&self.x, &self.y, &self.z, &self.vx, &self.vy, &self.vz, &self.rho, &self.irho, &self.press, &self.tens, &self.eta, &self.wmass, &self.tvx, &self.tvy, &self.tvz];
         4 * f.iter().map(|v| v.capacity()).sum::<usize>() + 24 * self.tau.capacity() + self.phase.capacity() + std::mem::size_of::<Rec>() * self.rec.capacity()
     }
     /// Frees what [`super::build_hot`] fills from the group's own arrays (not the stresses,
@@ -192,27 +199,37 @@ fn group<I: Isa, const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTe
     w: &mut Work,
     acc: &mut Acc,
 ) {
+    // Slip-mode mDBC walls carry their own masses and viscous velocities.
+    let slip = NB == BOUND && !g.wmass.is_empty();
+    let flush = |w: &mut Work, acc: &mut Acc| {
+        if slip {
+            physics::<D3, NB, true, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
+        } else {
+            physics::<D3, NB, false, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
+        }
+    };
     for (lo, hi) in sp.ranges(begin) {
         acc.checked += (hi - lo) as u32;
         let mut b0 = lo;
         while b0 < hi {
             let b1 = (b0 + BLOCK).min(hi);
             if w.b.full() {
-                physics::<D3, NB, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
+                flush(w, acc);
             }
             let ys = if D3 { &g.y[b0..b1] } else { &g.x[b0..b1] };
             w.b.s.append::<I, D3>(me.x, me.y, me.z, b0, &g.x[b0..b1], ys, &g.z[b0..b1], pc.ks2);
             b0 = b1;
         }
     }
-    physics::<D3, NB, K, V, D, S>(t, pc, me, g, &mut w.b, &mut w.c, acc);
+    flush(w, acc);
 }
 
 /// The pair terms of every neighbour in the batch, then its sums into `acc`; empties the
 /// batch. The loop over slots has no branch and no gather (padding slots contribute 0 through
-/// F = 0), so it vectorises.
+/// F = 0), so it vectorises. `SLIP`: the neighbours are slip-mode mDBC walls, each with its
+/// own mass and, in the viscous terms, its tangential velocity.
 #[inline(always)]
-fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S: ShiftTerm>(
+fn physics<const D3: bool, const NB: u8, const SLIP: bool, K: Kernel, V: ViscoTerm, D: DdtTerm, S: ShiftTerm>(
     t: &Terms<K, V, D, S>,
     pc: &PairConsts,
     me: &Me,
@@ -246,8 +263,22 @@ fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S:
             }
         }
     }
+    if SLIP {
+        for k in 0..np {
+            let (m, tv) = if k < n {
+                let j = b.s.j[k] as usize;
+                (g.wmass[j], [g.tvx[j], if D3 { g.tvy[j] } else { 0.0 }, g.tvz[j]])
+            } else {
+                (0.0, [0.0; 3])
+            };
+            c.wall[0][k] = m;
+            for q in 0..3 {
+                c.wall[q + 1][k] = tv[q];
+            }
+        }
+    }
     let bb = &*b;
-    let (mass, visco) = match NB {
+    let (mass_group, visco) = match NB {
         BOUND => (pc.mass_bound, pc.visco_bound),
         FLOAT => (pc.mass_float, pc.visco_fluid),
         _ => (pc.mass_fluid, pc.visco_fluid),
@@ -259,6 +290,7 @@ fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S:
         let fac = real_only(t.kernel.fac(rr2), rm[k]);
         let fr = [fac * dx, fac * dy, fac * dz];
         let (rho_b, irho_b) = (bb.rho[k], bb.irho[k]);
+        let mass = if SLIP { c.wall[0][k] } else { mass_group };
         let irr = 1.0 / (rr2 + pc.eta2);
         // Pressure term, symmetric form (P_a+P_b)/(ρ_aρ_b), plus the cubic's tensile term.
         let mut prs = (me.press + bb.press[k]) * (me.irho * irho_b);
@@ -281,6 +313,8 @@ fn physics<const D3: bool, const NB: u8, K: Kernel, V: ViscoTerm, D: DdtTerm, S:
                 c.sh[q][k] = sh[q];
             }
         }
+        // The viscous terms see a slip-mode wall with its tangential velocity.
+        let dv = if SLIP { [me.v[0] - c.wall[1][k], if D3 { me.v[1] - c.wall[2][k] } else { 0.0 }, me.v[2] - c.wall[3][k]] } else { dv };
         let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
         c.visc[k] = dot * irr;
         t.visco.pair(visco, mass, me.rho, rho_b, dot, irr, drfr, fr, dv, &mut a);

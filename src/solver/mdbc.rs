@@ -13,6 +13,18 @@
 //! particle hydrodynamics (SPH): application to tank sloshing, dam break and fish pass
 //! problems", Computational Particle Mechanics 9 (2022) 1–15.
 //!
+//! The no-slip and free-slip modes (`SlipMode` 2 and 3, v5.4's "mDBC2", [`correct_slip`])
+//! take the ghost node's first-order density only (no gradient extrapolation: the wall
+//! particle's pressure is the ghost's plus the hydrostatic step ρ0 (g − a_wall)·n̂ across the
+//! distance to it, "pressure cloning"), fall back to the Shepard density where the matrix is
+//! singular, ill-conditioned (scaled ∞-norm condition number above 50) or the kernel sum is
+//! below 0.1, give the wall particle the Shepard velocity of the ghost node mirrored through
+//! the wall's velocity (no-slip) or as it is (free-slip), and switch a wall particle off (mass
+//! 0 in the fluid's sums, ρ0) where its ghost node is not submerged (−Σ V r·∇W ≤ 0). The fluid
+//! then sees those walls with their imposed velocity in the continuity equation and with the
+//! tangential part of their new velocity in the viscous terms (`forces.rs`), and the walls'
+//! density is held, not integrated, between corrections.
+//!
 //! The correction runs where DualSPHysics runs it: before the interaction of every Verlet step
 //! and of every Symplectic predictor (not the corrector, `JSphCpuSingle::MdbcBoundCorrection`).
 //! Distances are taken in f64 and rounded to f32, the density sums are f32 and the matrix is
@@ -55,6 +67,153 @@ pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, mass: f32, rho0:
     });
 }
 
+/// What the slip modes leave on a wall particle ([`correct_slip`]).
+pub const MODE_DBC: u8 = 0;
+/// Corrected: density and velocity from its ghost node.
+pub const MODE_SLIP: u8 = 1;
+/// Its ghost node is dry: mass 0 for the fluid, density ρ0.
+pub const MODE_OFF: u8 = 2;
+
+/// The constants of [`correct_slip`].
+#[derive(Debug, Clone, Copy)]
+pub struct SlipConsts {
+    pub mass_fluid: f32,
+    pub mass_bound: f32,
+    pub rho0: f32,
+    /// cs0², in f64 as DualSPHysics keeps Cs0.
+    pub cs02: f64,
+    /// f32(dp²), the scale of the condition number.
+    pub dp2: f32,
+    pub gravity: [f32; 3],
+    pub no_slip: bool,
+}
+
+/// The slip modes' correction of every wall particle of `bd` with a normal: its density,
+/// its mode (`bd.mode`) and, in its hot copy, the mass the fluid sums it with and the
+/// tangential velocity of its viscous terms. `bd.vel` stays the imposed velocity.
+/// (JSphCpu::InteractionMdbc2CorrectionT2 of DualSPHysics v5.4.)
+pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipConsts, grid: &Grid, fl: &Group, bd: &mut Group) {
+    let support = ks2.sqrt();
+    let o = grid.origin;
+    let n = bd.len();
+    bd.mode.resize(n, MODE_DBC);
+    let h = &mut bd.hot;
+    for v in [&mut h.wmass, &mut h.tvx, &mut h.tvy, &mut h.tvz] {
+        v.resize(n, 0.0);
+    }
+    let Group { pos, nor, rho, vel, mode, hot, .. } = bd;
+    let wall = hot.wmass.par_iter_mut().zip(hot.tvx.par_iter_mut()).zip(hot.tvy.par_iter_mut()).zip(hot.tvz.par_iter_mut());
+    rho.par_iter_mut().zip(mode.par_iter_mut()).zip(wall).enumerate().with_min_len(256).for_each(|(i, ((r, md), (((wm, tx), ty), tz)))| {
+        let (p, nv, vw) = (pos[i], nor[i], vel[i]);
+        let mut set = |mass: f32, t: [f32; 3]| {
+            *wm = mass;
+            (*tx, *ty, *tz) = (t[0], t[1], t[2]);
+        };
+        if nv == [0.0; 3] {
+            *md = MODE_DBC;
+            set(c.mass_bound, vw);
+            return;
+        }
+        let g = [p[0] + nv[0] as f64, p[1] + nv[1] as f64, p[2] + nv[2] as f64];
+        let at = [(g[0] - o[0]) as f32, (g[1] - o[1]) as f32, (g[2] - o[2]) as f32];
+        let mut s = SlipSums::<D3>::default();
+        for (lo, hi) in grid.spans(at, support).ranges(&fl.begin) {
+            for j in lo..hi {
+                let q = fl.pos[j];
+                let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
+                let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if rr2 <= ks2 {
+                    s.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, c.mass_fluid, fl.rho[j], fl.vel[j]);
+                }
+            }
+        }
+        let unit = {
+            let l = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]).sqrt();
+            [nv[0] / l, nv[1] / l, nv[2] / l]
+        };
+        let tangent = |v: [f32; 3]| {
+            let dn = v[0] * unit[0] + v[1] * unit[1] + v[2] * unit[2];
+            [v[0] - dn * unit[0], v[1] - dn * unit[1], v[2] - dn * unit[2]]
+        };
+        if s.submerged <= 0.0 {
+            *md = MODE_OFF;
+            *r = c.rho0;
+            set(0.0, tangent(vw));
+            return;
+        }
+        *md = MODE_SLIP;
+        let a11 = s.a.a[0][0];
+        let shepard = (s.a.rho as f64 / a11) as f32;
+        let rho_ghost = if s.sumwab < 0.1 {
+            shepard.max(c.rho0)
+        } else {
+            let nn = Moments::<D3>::N;
+            let det = determinant(&s.a.a, nn);
+            if det.abs() >= DET_LIMIT {
+                let inv = inverse(&s.a.a, nn, det);
+                let cond = c.dp2 * inf_norm(&s.a.a, nn) * inf_norm(&inv, nn);
+                if cond <= 50.0 {
+                    let gr = s.a.grad;
+                    (if D3 { inv[0][0] * s.a.rho as f64 + inv[0][1] * gr[0] as f64 + inv[0][2] * gr[1] as f64 + inv[0][3] * gr[2] as f64 } else { inv[0][0] * s.a.rho as f64 + inv[0][1] * gr[0] as f64 + inv[0][2] * gr[2] as f64 }) as f32
+                } else {
+                    shepard
+                }
+            } else {
+                shepard
+            }
+        };
+        // Pressure cloning (Mdbc2PressClone): the ghost's pressure plus the hydrostatic step
+        // to the particle, along the unit normal; a fixed wall has no acceleration.
+        let dpos = [-nv[0], -nv[1], -nv[2]];
+        let p_ghost = (c.cs02 * (rho_ghost - c.rho0) as f64) as f32;
+        let (normpos, normforce) = if D3 {
+            let l = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]).sqrt();
+            let u = [nv[0] / l, nv[1] / l, nv[2] / l];
+            (dpos[0] * u[0] + dpos[1] * u[1] + dpos[2] * u[2], c.rho0 * (c.gravity[0] * u[0] + c.gravity[1] * u[1] + c.gravity[2] * u[2]))
+        } else {
+            let l = (nv[0] * nv[0] + nv[2] * nv[2]).sqrt();
+            let u = [nv[0] / l, nv[2] / l];
+            (dpos[0] * u[0] + dpos[2] * u[1], c.rho0 * (c.gravity[0] * u[0] + c.gravity[2] * u[1]))
+        };
+        let press = p_ghost + normforce * normpos;
+        *r = c.rho0 + (press as f64 / c.cs02) as f32;
+        let vg = [(s.vel[0] / a11) as f32, if D3 { (s.vel[1] / a11) as f32 } else { 0.0 }, (s.vel[2] / a11) as f32];
+        let v2 = if c.no_slip { [2.0 * vw[0] - vg[0], 2.0 * vw[1] - vg[1], 2.0 * vw[2] - vg[2]] } else { vg };
+        set(c.mass_bound, tangent(v2));
+    });
+}
+
+/// The slip modes' sums at one ghost node: the moments (with the offsets' sign of
+/// DualSPHysics' mDBC2 matrix, r_b − r_ghost), Σ V W, the Shepard velocity sum and the
+/// submersion test −Σ V r·∇W.
+#[derive(Default)]
+struct SlipSums<const D3: bool> {
+    a: Moments<D3>,
+    sumwab: f32,
+    submerged: f32,
+    vel: [f64; 3],
+}
+
+impl<const D3: bool> SlipSums<D3> {
+    #[inline(always)]
+    fn add(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32, v: [f32; 3]) {
+        let vol = mass / rho_j;
+        let f = [fac * d[0], fac * d[1], fac * d[2]];
+        self.submerged -= vol * (d[0] * f[0] + d[1] * f[1] + d[2] * f[2]);
+        let vwab = w * vol;
+        self.sumwab += vwab;
+        for k in 0..3 {
+            self.vel[k] += (vwab * v[k]) as f64;
+        }
+        self.a.add_signed(w, fac, d, mass, rho_j, -1.0);
+    }
+}
+
+/// Row-sum (∞) norm of the leading n×n block, each row summed in f64 and rounded to f32.
+fn inf_norm(a: &[[f64; 4]; 4], n: usize) -> f32 {
+    (0..n).map(|i| (0..n).map(|j| a[i][j].abs()).sum::<f64>() as f32).fold(0.0f32, f32::max)
+}
+
 /// The sums at one ghost node: ρ = Σ m W, ∇ρ = Σ m ∇W and the moment matrix of the
 /// volume-weighted kernel and its gradient against the offsets (x, z in 2D; x, y, z in 3D).
 #[derive(Default)]
@@ -67,6 +226,12 @@ struct Moments<const D3: bool> {
 impl<const D3: bool> Moments<D3> {
     #[inline(always)]
     fn add(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32) {
+        self.add_signed(w, fac, d, mass, rho_j, 1.0);
+    }
+
+    /// `add` with the offset columns of the matrix taken with `sign` (−1: the slip modes').
+    #[inline(always)]
+    fn add_signed(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32, sign: f64) {
         let f = [fac * d[0], fac * d[1], fac * d[2]];
         self.rho += mass * w;
         for k in 0..3 {
@@ -80,7 +245,7 @@ impl<const D3: bool> Moments<D3> {
         for (i, &rv) in rows.iter().enumerate().take(n) {
             for (jc, &cv) in cols.iter().enumerate().take(n) {
                 // Σ dr·vW is summed as the f32 product, as DualSPHysics does.
-                self.a[i][jc] += if jc == 0 { rv as f64 } else { (cv * rv) as f64 };
+                self.a[i][jc] += if jc == 0 { rv as f64 } else { sign * (cv * rv) as f64 };
             }
         }
     }

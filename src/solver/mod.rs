@@ -46,7 +46,7 @@ use rayon::prelude::*;
 
 use crate::io::partdata::PartPos;
 use crate::particles::{BlockKind, ParticleSet};
-use crate::scene::{Boundary, Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, StepAlgorithm, VelGrad, Viscosity};
+use crate::scene::{Boundary, Ddt, Dim, HbpLaw, KernelKind, NnVisco, Scene, ShiftMode, Slip, StepAlgorithm, VelGrad, Viscosity};
 use cells::Grid;
 use ddt::{DdtTerm, Fourtakas, Molteni, MolteniMdbc, NoDdt};
 use eos::Tait;
@@ -90,6 +90,9 @@ pub struct Group {
     /// mDBC only (boundary group; empty otherwise): the vector from each particle to its
     /// ghost node, twice its normal to the wall's surface (zero: no normal, plain DBC).
     pub nor: Vec<[f32; 3]>,
+    /// mDBC no-slip/free-slip only (boundary group): what the last correction made of each
+    /// particle (`mdbc::MODE_*`); its density is held, not integrated, unless MODE_DBC.
+    pub mode: Vec<u8>,
     /// Cells holding particles of the group, from its last sort.
     pub cells_used: usize,
 }
@@ -1042,21 +1045,47 @@ impl Solver {
 
     /// mDBC: the walls' density from the fluid at their ghost nodes, and their pressure from
     /// it, before the interaction (of the Verlet step, of the Symplectic predictor).
-    fn mdbc_correction(&mut self) {
-        if self.scene.boundary != Boundary::Mdbc {
+    /// `corrector`: before the Symplectic corrector's interaction, where only the slip modes
+    /// correct (DualSPHysics' MdbcCorrector).
+    fn mdbc_correction(&mut self, corrector: bool) {
+        if self.scene.boundary != Boundary::Mdbc || (corrector && self.scene.slip == Slip::Vel0) {
             return;
         }
         let t0 = Instant::now();
         let (h, d3) = (self.tc.h, self.scene.dim == Dim::D3);
         let (ks2, mass, rho0) = (self.pc.ks2, self.pc.mass_fluid, self.scene.rho0 as f32);
+        if self.scene.slip != Slip::Vel0 {
+            let s = &self.scene;
+            let c = mdbc::SlipConsts {
+                mass_fluid: mass,
+                mass_bound: self.pc.mass_bound,
+                rho0,
+                cs02: s.cs0 * s.cs0,
+                dp2: (s.dp * s.dp) as f32,
+                gravity: s.gravity.map(|g| g as f32),
+                no_slip: s.slip == Slip::NoSlip,
+            };
+            let (grid, fl, bd) = (&self.search, &self.fluid, &mut self.bound);
+            match (s.kernel, d3) {
+                (KernelKind::Wendland, false) => mdbc::correct_slip::<false, _>(&Wendland::new(h, false), ks2, &c, grid, fl, bd),
+                (KernelKind::Wendland, true) => mdbc::correct_slip::<true, _>(&Wendland::new(h, true), ks2, &c, grid, fl, bd),
+                (KernelKind::Cubic, false) => mdbc::correct_slip::<false, _>(&Cubic::new(h, false), ks2, &c, grid, fl, bd),
+                (KernelKind::Cubic, true) => mdbc::correct_slip::<true, _>(&Cubic::new(h, true), ks2, &c, grid, fl, bd),
+            }
+        } else {
+            self.mdbc_vel0(h, d3, ks2, mass, rho0);
+        }
+        build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
+        self.timers.pre_forces += t0.elapsed().as_secs_f64();
+    }
+
+    fn mdbc_vel0(&mut self, h: f64, d3: bool, ks2: f32, mass: f32, rho0: f32) {
         match (self.scene.kernel, d3) {
             (KernelKind::Wendland, false) => mdbc::correct::<false, _>(&Wendland::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
             (KernelKind::Wendland, true) => mdbc::correct::<true, _>(&Wendland::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
             (KernelKind::Cubic, false) => mdbc::correct::<false, _>(&Cubic::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
             (KernelKind::Cubic, true) => mdbc::correct::<true, _>(&Cubic::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
         }
-        build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
-        self.timers.pre_forces += t0.elapsed().as_secs_f64();
     }
 
     fn shift_displacements(&mut self, dt: f64) -> bool {
@@ -1087,7 +1116,7 @@ impl Solver {
         self.follow_visco_time();
         let (dt, counts, eval) = match self.scene.step {
             StepAlgorithm::Verlet { euler_every } => {
-                self.mdbc_correction();
+                self.mdbc_correction(false);
                 let c = self.interaction();
                 let eval = self.dt(&c, &mut modif, Undo::Nothing)?;
                 let dt = eval.dt.dt;
@@ -1118,7 +1147,7 @@ impl Solver {
             }
             StepAlgorithm::Symplectic => {
                 let dt = self.dt_pre;
-                self.mdbc_correction();
+                self.mdbc_correction(false);
                 let c1 = self.interaction();
                 let eval_p = self.dt(&c1, &mut modif, Undo::Nothing)?;
                 let dt_p = eval_p.dt.dt;
@@ -1131,6 +1160,7 @@ impl Solver {
                 }
                 self.timers.compute_step += t0.elapsed().as_secs_f64();
                 self.divide()?;
+                self.mdbc_correction(true);
                 let c2 = self.interaction();
                 let eval = self.dt(&c2, &mut modif, Undo::FluidAndBoundRho)?;
                 let dt_c = eval.dt.dt;

@@ -34,12 +34,20 @@ pub fn predictor_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], lim: &Limits, 
     });
 }
 
+/// The walls' density at n+½ (DBC continuity); slip-mode mDBC walls hold theirs.
 pub fn predictor_bound(g: &mut Group, dt: f64, rho0: f32) {
     let dt05 = 0.5 * dt;
     for i in 0..g.len() {
         g.rho_m[i] = g.rho[i];
-        g.rho[i] = clamp_rho((g.rho[i] as f64 + dt05 * g.ar[i] as f64) as f32, rho0);
+        if !held(g, i) {
+            g.rho[i] = clamp_rho((g.rho[i] as f64 + dt05 * g.ar[i] as f64) as f32, rho0);
+        }
     }
+}
+
+/// A slip-mode mDBC wall particle: its density is the correction's, not integrated.
+fn held(g: &Group, i: usize) -> bool {
+    g.mode.get(i).is_some_and(|&m| m != super::mdbc::MODE_DBC)
 }
 
 /// Corrector from the kept n state with the forces at n+½ (and the shifting displacement).
@@ -73,8 +81,14 @@ pub fn corrector_fluid(g: &mut Group, dt: f64, gravity: [f64; 3], shift: Option<
     });
 }
 
+/// The walls' density at n+1; slip-mode mDBC walls go back to the predictor's correction
+/// (the corrector's served its interaction only, as in DualSPHysics v5.4).
 pub fn corrector_bound(g: &mut Group, dt: f64, rho0: f32) {
     for i in 0..g.len() {
+        if held(g, i) {
+            g.rho[i] = g.rho_m[i];
+            continue;
+        }
         let eps = -(g.ar[i] as f64 / g.rho[i] as f64) * dt;
         let rnew = (g.rho_m[i] as f64 * (2.0 - eps) / (2.0 + eps)) as f32;
         g.rho[i] = clamp_rho(rnew, rho0);

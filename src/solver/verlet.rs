@@ -100,9 +100,11 @@ pub fn bound(g: &mut Group, dt: f64, euler: bool, rho0: f32) {
     let dtv = if euler { dt } else { 2.0 * dt };
     for i in 0..g.len() {
         let rbase = if euler { g.rho[i] } else { g.rho_m[i] };
-        let rnew = (rbase as f64 + dtv * g.ar[i] as f64) as f32;
+        // Slip-mode mDBC walls hold their density (ComputeVelrhoBound: the older state).
+        let held = g.mode.get(i).is_some_and(|&m| m != super::mdbc::MODE_DBC);
+        let rnew = if held { rbase } else { clamp_rho((rbase as f64 + dtv * g.ar[i] as f64) as f32, rho0) };
         g.rho_m[i] = g.rho[i];
-        g.rho[i] = clamp_rho(rnew, rho0);
+        g.rho[i] = rnew;
     }
 }
 
