@@ -124,3 +124,42 @@ fn mdbc_wall_pressure_is_hydrostatic() {
     assert!(err(got[0]).abs() < 1.0 || err(got[0]).abs() <= err(p_ds).abs() + 0.1, "rsph's mDBC wall is {:.2} % off hydrostatic", err(got[0]));
     assert!((got[0] - p_ds).abs() < 0.01 * rgh, "rsph's mDBC wall pressure {} against DualSPHysics' {p_ds}", got[0]);
 }
+
+/// The slip modes of DualSPHysics v5.4 (and mDBC with Molteni's DDT) on a 2D dam break,
+/// against the real DualSPHysics v5.4 on the same particles (compat-tests/data/mdbc_dam2d,
+/// PROVENANCE.md): the same steps to 0.2 s, every particle within 1e-5 m at 0.1 s and 1e-3 m
+/// at 0.2 s, and the bottom wall's mean pressure within 2 % of DualSPHysics'.
+#[test]
+fn mdbc_slip_modes_follow_dualsphysics() {
+    let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/mdbc_dam2d");
+    // Steps to Part k from a Run.out's PART table (TotalSteps of the row "0000k").
+    let steps_at = |run_out: &Path, k: u32| -> u64 {
+        let text = std::fs::read_to_string(run_out).unwrap_or_else(|e| panic!("{}: {e}", run_out.display()));
+        let row = text.lines().find(|l| l.split_whitespace().next() == Some(&format!("{k:05}"))).unwrap_or_else(|| panic!("{}: no PART {k}", run_out.display()));
+        row.split_whitespace().nth(2).unwrap().replace(',', "").parse().unwrap()
+    };
+    for (name, slip) in [("DamMdbc_s1_d1_v1", "DBC vel=0"), ("DamMdbc_s2_d2_v3", "No-slip"), ("DamMdbc_s3_d1_v1", "Free-slip"), ("DamMdbc_s3_d2_v3", "Free-slip"), ("DamMdbcV_s2", "No-slip")] {
+        let out = scratch(name);
+        let gc = out.join("gc").join(name);
+        let def = data.join(format!("{name}_Def.xml"));
+        assert_eq!(compat_tests::rsph_cli(&["gencase", def.to_str().unwrap(), gc.to_str().unwrap()]), 0);
+        let run = out.join("run");
+        assert_eq!(compat_tests::rsph_cli(&["run", gc.to_str().unwrap(), run.to_str().unwrap(), "-tmax:0.2", "-ompthreads:2"]), 0);
+        let run_out = std::fs::read_to_string(run.join("Run.out")).unwrap();
+        assert!(run_out.contains(&format!("SlipMode=\"{slip}\"")), "{name}: Run.out names SlipMode {slip}");
+        let theirs = data.join("dsph54").join(name);
+        let (a, b) = (steps_at(&run.join("Run.out"), 4), steps_at(&theirs.join("Run.out"), 4));
+        let d1 = compat_tests::max_distance_by_id(&run.join("data/Part_0002.bi4"), &theirs.join("Part_0002.bi4"));
+        let d2 = compat_tests::max_distance_by_id(&run.join("data/Part_0004.bi4"), &theirs.join("Part_0004.bi4"));
+        let (pa, pb) = (part(&run.join("data"), 4), PartData::read(theirs.join("Part_0004.bi4")).unwrap());
+        let eos = |pd: &PartData| [pd.header.rhop0, pd.header.b, pd.header.gamma];
+        let (wa, na) = compat_tests::wall_pressure(&pa, NBOUND, 0.0, 0.05, 0.55, eos(&pa));
+        let (wb, nb) = compat_tests::wall_pressure(&pb, NBOUND, 0.0, 0.05, 0.55, eos(&pb));
+        println!("{name} ({slip}): steps to 0.2 s rsph {a}, DualSPHysics {b}; largest distance {d1:.2e} m at 0.1 s, {d2:.2e} m at 0.2 s; bottom wall pressure at 0.2 s {wa:.1} Pa against {wb:.1} Pa ({:+.3} %)", (wa - wb) / wb * 100.0);
+        assert_eq!(a, b, "{name}: steps to 0.2 s");
+        assert!(d1 < 1e-5 && d2 < 1e-3, "{name}: particles {d1} m (0.1 s) and {d2} m (0.2 s) from DualSPHysics'");
+        assert_eq!((na, nb), (50, 50), "{name}: bottom-layer particles x = 0.05 ... 0.55");
+        assert!(((wa - wb) / wb).abs() < 0.02, "{name}: wall pressure {wa} against {wb}");
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}
