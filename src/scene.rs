@@ -349,7 +349,7 @@ fn mdbc_normals(case: &Case, ps: &ParticleSet, slip: Slip, multiphase: bool, per
         bail!("{file}: unsupported: mDBC NoPenetration=true (the penetration control of v5.4); rsph has SlipMode 2 and 3 without it");
     }
     if multiphase {
-        bail!("{file}: unsupported: mDBC walls with <nnphases>");
+        notes.push("mDBC with <nnphases> is rsph's extension (DualSPHysics-NNewtonian has DBC walls only): the walls take the pressure of the phases at their ghost nodes; see src/solver/mdbc.rs".into());
     }
     if periodic.iter().any(Option::is_some) {
         bail!("{file}: unsupported: mDBC with periodic boundaries");

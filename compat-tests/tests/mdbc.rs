@@ -163,3 +163,37 @@ fn mdbc_slip_modes_follow_dualsphysics() {
         let _ = std::fs::remove_dir_all(&out);
     }
 }
+
+/// rsph's extension of mDBC to `<nnphases>` (DualSPHysics-NNewtonian has DBC walls only): an
+/// HBP sediment layer (2000 kg/m³, 0.1 m) under 0.2 m of water at rest for 1 s on the tank's
+/// walls, in every slip mode and with DBC. The walls take the phases' pressure at their ghost
+/// nodes, so the bottom wall's pressure should be the two layers' weight,
+/// ρ_s g h_s + ρ_w g h_w (here from the top wall layer at z = 0), which DBC overshoots. Each
+/// mDBC mode within 5 % of it over 0.5-1 s and nearer than DBC; mass conserved (no exclusion).
+#[test]
+fn mdbc_two_phase_wall_pressure_is_hydrostatic() {
+    let def = data().join("TankNN_Def.xml");
+    let out = scratch("nn");
+    let gc = out.join("gc/TankNN");
+    assert_eq!(compat_tests::rsph_cli(&["gencase", def.to_str().unwrap(), gc.to_str().unwrap()]), 0);
+    let want = 2000.0 * 9.81 * 0.105 + 1000.0 * 9.81 * 0.2;
+    let mut err = Vec::new();
+    for flag in ["-dbc", "-mdbc", "-mdbc_noslip", "-mdbc_freeslip"] {
+        let run = out.join(flag.trim_start_matches('-'));
+        assert_eq!(compat_tests::rsph_cli(&["run", gc.to_str().unwrap(), run.to_str().unwrap(), flag, "-ompthreads:2"]), 0, "{flag}");
+        let p = mean_from(&run, 0.5, |pd| {
+            let h = &pd.header;
+            assert_eq!(pd.npok(), 2205, "{flag}: no particle excluded at {} s", pd.time);
+            let (p, n) = compat_tests::wall_pressure(pd, NBOUND, 0.0, 0.1, 0.5, [h.rhop0, h.b, h.gamma]);
+            assert_eq!(n, 40, "bottom-layer particles x = 0.10 ... 0.49");
+            p
+        });
+        let e = (p - want) / want * 100.0;
+        println!("{flag:15} bottom wall pressure over 0.5-1 s {p:.1} Pa against rho_s g h_s + rho_w g h_w = {want:.1} Pa ({e:+.2} %)");
+        err.push(e);
+    }
+    for (k, e) in err.iter().enumerate().skip(1) {
+        assert!(e.abs() < 5.0 && e.abs() < err[0].abs(), "mDBC mode {k}: wall pressure {e:+.2} % off (DBC {:+.2} %)", err[0]);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

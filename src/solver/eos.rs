@@ -8,6 +8,7 @@ pub struct Tait {
     pub b: f32,
     ratio: Ratio,
     pub gamma: f32,
+    rho0: f32,
 }
 
 /// How ρ/ρ0 is formed. The two DualSPHysics solvers differ in the last bit, and the
@@ -27,11 +28,16 @@ enum Ratio {
 
 impl Tait {
     pub fn new(b: f64, rho0: f64, gamma: f64) -> Tait {
-        Tait { b: b as f32, ratio: Ratio::Reciprocal((1.0 / rho0) as f32), gamma: gamma as f32 }
+        Tait { b: b as f32, ratio: Ratio::Reciprocal((1.0 / rho0) as f32), gamma: gamma as f32, rho0: rho0 as f32 }
     }
     /// The EOS of a multiphase (`<nnphases>`) scene, for its phases and its boundary.
     pub fn multiphase(b: f64, rho0: f64, gamma: f64) -> Tait {
-        Tait { b: b as f32, ratio: Ratio::Divide(rho0 as f32), gamma: gamma as f32 }
+        Tait { b: b as f32, ratio: Ratio::Divide(rho0 as f32), gamma: gamma as f32, rho0: rho0 as f32 }
+    }
+    /// The density of pressure `p`, the inverse of [`Tait::press`] (in f64): ρ0 (p/B + 1)^(1/γ),
+    /// with p/B + 1 kept above 0.1 (ρ ≥ 0.72 ρ0 at γ = 7), where tension would leave no density.
+    pub fn density(&self, p: f32) -> f32 {
+        (self.rho0 as f64 * (p as f64 / self.b as f64 + 1.0).max(0.1).powf(1.0 / self.gamma as f64)) as f32
     }
     #[inline(always)]
     pub fn press(&self, rho: f32) -> f32 {

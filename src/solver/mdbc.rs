@@ -33,8 +33,36 @@
 use rayon::prelude::*;
 
 use super::cells::Grid;
+use super::eos::Tait;
 use super::kernel::Kernel;
 use super::Group;
+
+/// What the ghost node is interpolated from.
+#[derive(Clone, Copy)]
+pub enum Source<'a> {
+    /// One fluid (DualSPHysics): its density, every particle of mass `mass`.
+    Single { mass: f32 },
+    /// rsph's extension to `<nnphases>`: the pressure, which is continuous across the phases'
+    /// interfaces where the density jumps (a slide 2.6 times as dense as the water), each
+    /// particle with its phase's mass (`phase_mass[phase[j]]`, `press` its EOS pressure); the
+    /// wall particle's density is then the one its own EOS (`wall`) gives that pressure.
+    Phases { phase_mass: &'a [f32], phase: &'a [u8], press: &'a [f32], wall: Tait },
+}
+
+impl Source<'_> {
+    /// (V_j φ_j, V_j, m_j) of fluid particle j of density `rho_j`.
+    #[inline(always)]
+    fn terms(&self, j: usize, rho_j: f32) -> (f32, f32, f32) {
+        match *self {
+            Source::Single { mass } => (mass, mass / rho_j, mass),
+            Source::Phases { phase_mass, phase, press, .. } => {
+                let m = phase_mass[phase[j] as usize];
+                let vol = m / rho_j;
+                (vol * press[j], vol, m)
+            }
+        }
+    }
+}
 
 /// |det A| below which the first-order correction is not trusted.
 const DET_LIMIT: f64 = 1e-3;
@@ -42,7 +70,7 @@ const DET_LIMIT: f64 = 1e-3;
 /// Sets the density of every wall particle of `bd` that has a normal (`bd.nor`, non-zero) from
 /// the fluid `fl` around its ghost node. `ks2` is the squared support, `mass` the fluid
 /// particle mass, `rho0` the density given where no fluid is near.
-pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, mass: f32, rho0: f32, grid: &Grid, fl: &Group, bd: &mut Group) {
+pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, src: Source, rho0: f32, grid: &Grid, fl: &Group, bd: &mut Group) {
     let support = ks2.sqrt();
     let o = grid.origin;
     let Group { pos, nor, rho, .. } = bd;
@@ -59,11 +87,16 @@ pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, mass: f32, rho0:
                 let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
                 let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
                 if rr2 <= ks2 {
-                    m.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, mass, fl.rho[j]);
+                    let (q, vol, _) = src.terms(j, fl.rho[j]);
+                    m.add_field(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, 1.0);
                 }
             }
         }
-        *r = m.extrapolate([-n[0], -n[1], -n[2]]).unwrap_or(rho0);
+        let got = m.extrapolate([-n[0], -n[1], -n[2]]);
+        *r = match src {
+            Source::Single { .. } => got.unwrap_or(rho0),
+            Source::Phases { wall, .. } => wall.density(got.unwrap_or(0.0)),
+        };
     });
 }
 
@@ -77,7 +110,6 @@ pub const MODE_OFF: u8 = 2;
 /// The constants of [`correct_slip`].
 #[derive(Debug, Clone, Copy)]
 pub struct SlipConsts {
-    pub mass_fluid: f32,
     pub mass_bound: f32,
     pub rho0: f32,
     /// cs0², in f64 as DualSPHysics keeps Cs0.
@@ -92,7 +124,7 @@ pub struct SlipConsts {
 /// its mode (`bd.mode`) and, in its hot copy, the mass the fluid sums it with and the
 /// tangential velocity of its viscous terms. `bd.vel` stays the imposed velocity.
 /// (JSphCpu::InteractionMdbc2CorrectionT2 of DualSPHysics v5.4.)
-pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipConsts, grid: &Grid, fl: &Group, bd: &mut Group) {
+pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipConsts, src: Source, grid: &Grid, fl: &Group, bd: &mut Group) {
     let support = ks2.sqrt();
     let o = grid.origin;
     let n = bd.len();
@@ -123,7 +155,8 @@ pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipCon
                 let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
                 let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
                 if rr2 <= ks2 {
-                    s.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, c.mass_fluid, fl.rho[j], fl.vel[j]);
+                    let (q, vol, m) = src.terms(j, fl.rho[j]);
+                    s.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, m, fl.vel[j]);
                 }
             }
         }
@@ -143,40 +176,23 @@ pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipCon
         }
         *md = MODE_SLIP;
         let a11 = s.a.a[0][0];
-        let shepard = (s.a.rho as f64 / a11) as f32;
-        let rho_ghost = if s.sumwab < 0.1 {
-            shepard.max(c.rho0)
-        } else {
-            let nn = Moments::<D3>::N;
-            let det = determinant(&s.a.a, nn);
-            if det.abs() >= DET_LIMIT {
-                let inv = inverse(&s.a.a, nn, det);
-                let cond = c.dp2 * inf_norm(&s.a.a, nn) * inf_norm(&inv, nn);
-                if cond <= 50.0 {
-                    let gr = s.a.grad;
-                    (if D3 { inv[0][0] * s.a.rho as f64 + inv[0][1] * gr[0] as f64 + inv[0][2] * gr[1] as f64 + inv[0][3] * gr[2] as f64 } else { inv[0][0] * s.a.rho as f64 + inv[0][1] * gr[0] as f64 + inv[0][2] * gr[2] as f64 }) as f32
-                } else {
-                    shepard
-                }
-            } else {
-                shepard
+        // Pressure cloning (Mdbc2PressClone): the ghost's pressure plus the hydrostatic step
+        // ρ (g − a)·n̂ to the particle along the unit normal; a fixed wall has no acceleration.
+        let normpos = -(nv[0] * unit[0] + nv[1] * unit[1] + nv[2] * unit[2]);
+        let gn = c.gravity[0] * unit[0] + c.gravity[1] * unit[1] + c.gravity[2] * unit[2];
+        *r = match src {
+            Source::Single { .. } => {
+                let rho_ghost = s.ghost_value(c.rho0, c.dp2);
+                let p_ghost = (c.cs02 * (rho_ghost - c.rho0) as f64) as f32;
+                let press = p_ghost + c.rho0 * gn * normpos;
+                c.rho0 + (press as f64 / c.cs02) as f32
+            }
+            Source::Phases { wall, .. } => {
+                // The local density of the hydrostatic step is the fluid's there (Shepard).
+                let rho_local = (s.mw as f64 / a11) as f32;
+                wall.density(s.ghost_value(0.0, c.dp2) + rho_local * gn * normpos)
             }
         };
-        // Pressure cloning (Mdbc2PressClone): the ghost's pressure plus the hydrostatic step
-        // to the particle, along the unit normal; a fixed wall has no acceleration.
-        let dpos = [-nv[0], -nv[1], -nv[2]];
-        let p_ghost = (c.cs02 * (rho_ghost - c.rho0) as f64) as f32;
-        let (normpos, normforce) = if D3 {
-            let l = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]).sqrt();
-            let u = [nv[0] / l, nv[1] / l, nv[2] / l];
-            (dpos[0] * u[0] + dpos[1] * u[1] + dpos[2] * u[2], c.rho0 * (c.gravity[0] * u[0] + c.gravity[1] * u[1] + c.gravity[2] * u[2]))
-        } else {
-            let l = (nv[0] * nv[0] + nv[2] * nv[2]).sqrt();
-            let u = [nv[0] / l, nv[2] / l];
-            (dpos[0] * u[0] + dpos[2] * u[1], c.rho0 * (c.gravity[0] * u[0] + c.gravity[2] * u[1]))
-        };
-        let press = p_ghost + normforce * normpos;
-        *r = c.rho0 + (press as f64 / c.cs02) as f32;
         let vg = [(s.vel[0] / a11) as f32, if D3 { (s.vel[1] / a11) as f32 } else { 0.0 }, (s.vel[2] / a11) as f32];
         let v2 = if c.no_slip { [2.0 * vw[0] - vg[0], 2.0 * vw[1] - vg[1], 2.0 * vw[2] - vg[2]] } else { vg };
         set(c.mass_bound, tangent(v2));
@@ -192,12 +208,16 @@ struct SlipSums<const D3: bool> {
     sumwab: f32,
     submerged: f32,
     vel: [f64; 3],
+    /// Σ m W (the Shepard density's numerator; the field's sum when that is the density).
+    mw: f32,
 }
 
 impl<const D3: bool> SlipSums<D3> {
+    /// Fluid particle j's terms: `q` = V_j φ_j, `vol` = V_j, `mass` = m_j, `v` its velocity.
     #[inline(always)]
-    fn add(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32, v: [f32; 3]) {
-        let vol = mass / rho_j;
+    #[allow(clippy::too_many_arguments)]
+    fn add(&mut self, w: f32, fac: f32, d: [f32; 3], q: f32, vol: f32, mass: f32, v: [f32; 3]) {
+        self.mw += mass * w;
         let f = [fac * d[0], fac * d[1], fac * d[2]];
         self.submerged -= vol * (d[0] * f[0] + d[1] * f[1] + d[2] * f[2]);
         let vwab = w * vol;
@@ -205,7 +225,28 @@ impl<const D3: bool> SlipSums<D3> {
         for k in 0..3 {
             self.vel[k] += (vwab * v[k]) as f64;
         }
-        self.a.add_signed(w, fac, d, mass, rho_j, -1.0);
+        self.a.add_field(w, fac, d, q, vol, -1.0);
+    }
+
+    /// The field at the ghost node, first order (no gradient term), or its Shepard value where
+    /// the matrix is singular or ill-conditioned (scaled ∞-norm condition number above 50), or,
+    /// no lower than `floor`, where the kernel sum is below 0.1.
+    fn ghost_value(&self, floor: f32, dp2: f32) -> f32 {
+        let shepard = (self.a.rho as f64 / self.a.a[0][0]) as f32;
+        if self.sumwab < 0.1 {
+            return shepard.max(floor);
+        }
+        let n = Moments::<D3>::N;
+        let det = determinant(&self.a.a, n);
+        if det.abs() < DET_LIMIT {
+            return shepard;
+        }
+        let inv = inverse(&self.a.a, n, det);
+        if dp2 * inf_norm(&self.a.a, n) * inf_norm(&inv, n) > 50.0 {
+            return shepard;
+        }
+        let (f, gr) = (self.a.rho as f64, self.a.grad.map(|g| g as f64));
+        (if D3 { inv[0][0] * f + inv[0][1] * gr[0] + inv[0][2] * gr[1] + inv[0][3] * gr[2] } else { inv[0][0] * f + inv[0][1] * gr[0] + inv[0][2] * gr[2] }) as f32
     }
 }
 
@@ -224,20 +265,15 @@ struct Moments<const D3: bool> {
 }
 
 impl<const D3: bool> Moments<D3> {
+    /// The sums of a field φ: `q` = V_j φ_j (the mass, for the density), `vol` = V_j; the
+    /// offset columns of the matrix taken with `sign` (−1: the slip modes', r_j − r_ghost).
     #[inline(always)]
-    fn add(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32) {
-        self.add_signed(w, fac, d, mass, rho_j, 1.0);
-    }
-
-    /// `add` with the offset columns of the matrix taken with `sign` (−1: the slip modes').
-    #[inline(always)]
-    fn add_signed(&mut self, w: f32, fac: f32, d: [f32; 3], mass: f32, rho_j: f32, sign: f64) {
+    fn add_field(&mut self, w: f32, fac: f32, d: [f32; 3], q: f32, vol: f32, sign: f64) {
         let f = [fac * d[0], fac * d[1], fac * d[2]];
-        self.rho += mass * w;
+        self.rho += q * w;
         for k in 0..3 {
-            self.grad[k] += mass * f[k];
+            self.grad[k] += q * f[k];
         }
-        let vol = mass / rho_j;
         // Rows: W, then each gradient component; columns: 1, then each offset component.
         let rows = if D3 { [w * vol, f[0] * vol, f[1] * vol, f[2] * vol] } else { [w * vol, f[0] * vol, f[2] * vol, 0.0] };
         let cols = if D3 { [1.0, d[0], d[1], d[2]] } else { [1.0, d[0], d[2], 0.0] };
@@ -383,7 +419,7 @@ mod tests {
                     let rj = rho_at(q[2]) as f32;
                     let mass = (rj as f64 * dp * dp) as f32;
                     // One mass per particle here: add() takes it per call.
-                    m.add(k.w(rr2.sqrt()), k.fac(rr2), d, mass, rj);
+                    m.add_field(k.w(rr2.sqrt()), k.fac(rr2), d, mass, mass / rj, 1.0);
                     shepard.0 += (mass * k.w(rr2.sqrt())) as f64;
                     shepard.1 += (k.w(rr2.sqrt()) * mass / rj) as f64;
                 }

@@ -697,6 +697,12 @@ impl Solver {
                 shift: scene.shifting.mode,
                 published: m.law == HbpLaw::Published,
                 split: m.splits_plastic_stress(),
+                slip_walls: scene.boundary == Boundary::Mdbc && scene.slip != Slip::Vel0,
+                walls_stop_ddt: match scene.ddt {
+                    Ddt::Molteni => scene.boundary == Boundary::Dbc,
+                    Ddt::Fourtakas => true,
+                    Ddt::None | Ddt::FourtakasFull => false,
+                },
             };
             Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), buffers: Default::default() }
         });
@@ -1052,12 +1058,17 @@ impl Solver {
             return;
         }
         let t0 = Instant::now();
-        let (h, d3) = (self.tc.h, self.scene.dim == Dim::D3);
-        let (ks2, mass, rho0) = (self.pc.ks2, self.pc.mass_fluid, self.scene.rho0 as f32);
-        if self.scene.slip != Slip::Vel0 {
-            let s = &self.scene;
+        let s = &self.scene;
+        let (h, d3) = (self.tc.h, s.dim == Dim::D3);
+        let (ks2, rho0) = (self.pc.ks2, s.rho0 as f32);
+        let phase_mass: Vec<f32> = self.nn.as_ref().map_or(Vec::new(), |nn| nn.consts.phases.iter().map(|p| p.mass).collect());
+        let src = match &self.nn {
+            None => mdbc::Source::Single { mass: self.pc.mass_fluid },
+            Some(_) => mdbc::Source::Phases { phase_mass: &phase_mass, phase: &self.fluid.phase, press: &self.fluid.hot.press, wall: self.tait },
+        };
+        let (grid, fl, bd) = (&self.search, &self.fluid, &mut self.bound);
+        if s.slip != Slip::Vel0 {
             let c = mdbc::SlipConsts {
-                mass_fluid: mass,
                 mass_bound: self.pc.mass_bound,
                 rho0,
                 cs02: s.cs0 * s.cs0,
@@ -1065,27 +1076,22 @@ impl Solver {
                 gravity: s.gravity.map(|g| g as f32),
                 no_slip: s.slip == Slip::NoSlip,
             };
-            let (grid, fl, bd) = (&self.search, &self.fluid, &mut self.bound);
             match (s.kernel, d3) {
-                (KernelKind::Wendland, false) => mdbc::correct_slip::<false, _>(&Wendland::new(h, false), ks2, &c, grid, fl, bd),
-                (KernelKind::Wendland, true) => mdbc::correct_slip::<true, _>(&Wendland::new(h, true), ks2, &c, grid, fl, bd),
-                (KernelKind::Cubic, false) => mdbc::correct_slip::<false, _>(&Cubic::new(h, false), ks2, &c, grid, fl, bd),
-                (KernelKind::Cubic, true) => mdbc::correct_slip::<true, _>(&Cubic::new(h, true), ks2, &c, grid, fl, bd),
+                (KernelKind::Wendland, false) => mdbc::correct_slip::<false, _>(&Wendland::new(h, false), ks2, &c, src, grid, fl, bd),
+                (KernelKind::Wendland, true) => mdbc::correct_slip::<true, _>(&Wendland::new(h, true), ks2, &c, src, grid, fl, bd),
+                (KernelKind::Cubic, false) => mdbc::correct_slip::<false, _>(&Cubic::new(h, false), ks2, &c, src, grid, fl, bd),
+                (KernelKind::Cubic, true) => mdbc::correct_slip::<true, _>(&Cubic::new(h, true), ks2, &c, src, grid, fl, bd),
             }
         } else {
-            self.mdbc_vel0(h, d3, ks2, mass, rho0);
+            match (s.kernel, d3) {
+                (KernelKind::Wendland, false) => mdbc::correct::<false, _>(&Wendland::new(h, false), ks2, src, rho0, grid, fl, bd),
+                (KernelKind::Wendland, true) => mdbc::correct::<true, _>(&Wendland::new(h, true), ks2, src, rho0, grid, fl, bd),
+                (KernelKind::Cubic, false) => mdbc::correct::<false, _>(&Cubic::new(h, false), ks2, src, rho0, grid, fl, bd),
+                (KernelKind::Cubic, true) => mdbc::correct::<true, _>(&Cubic::new(h, true), ks2, src, rho0, grid, fl, bd),
+            }
         }
         build_hot_rho(&self.tait, &[], &mut self.bound, self.scene.kernel == KernelKind::Cubic);
         self.timers.pre_forces += t0.elapsed().as_secs_f64();
-    }
-
-    fn mdbc_vel0(&mut self, h: f64, d3: bool, ks2: f32, mass: f32, rho0: f32) {
-        match (self.scene.kernel, d3) {
-            (KernelKind::Wendland, false) => mdbc::correct::<false, _>(&Wendland::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
-            (KernelKind::Wendland, true) => mdbc::correct::<true, _>(&Wendland::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
-            (KernelKind::Cubic, false) => mdbc::correct::<false, _>(&Cubic::new(h, false), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
-            (KernelKind::Cubic, true) => mdbc::correct::<true, _>(&Cubic::new(h, true), ks2, mass, rho0, &self.search, &self.fluid, &mut self.bound),
-        }
     }
 
     fn shift_displacements(&mut self, dt: f64) -> bool {

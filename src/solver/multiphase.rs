@@ -66,10 +66,6 @@ impl NnDdt {
     fn active(&self) -> bool {
         !matches!(self, NnDdt::None)
     }
-    #[inline(always)]
-    fn bound_switches_off(&self) -> bool {
-        matches!(self, NnDdt::Molteni(_) | NnDdt::Fourtakas(_))
-    }
 }
 
 /// Everything the multiphase loops need besides the particles.
@@ -89,6 +85,12 @@ pub struct NnConsts {
     /// [`particle_eta`]); pass 2 takes Morris' term with the power-law part only and the
     /// divergence of the plastic stress.
     pub split: bool,
+    /// The walls are slip-mode mDBC walls (rsph's extension; fixed, as the scene requires):
+    /// their hot copy carries each one's mass and the tangential velocity of its viscous terms.
+    pub slip_walls: bool,
+    /// A wall neighbour switches the density diffusion off (DBC walls; with mDBC walls Molteni's
+    /// term is not switched off, but walls have no phase, so they take no part in it).
+    pub walls_stop_ddt: bool,
 }
 
 impl NnConsts {
@@ -146,11 +148,12 @@ impl Me {
         [self.v[0] - b.vx[s], if D3 { self.v[1] - b.vy[s] } else { 0.0 }, self.v[2] - b.vz[s]]
     }
 
-    /// The v_ab of the viscous terms: no slip at a boundary neighbour (`BOUND`), where the
-    /// wall mirrors the velocity (2v_a), else `dv`.
+    /// The v_ab of the viscous terms: no slip at a DBC wall neighbour (`BOUND`), where the wall
+    /// mirrors the velocity (2v_a); `dv` with a slip-mode mDBC wall (`slip`: its velocity is
+    /// then its tangential one) and with a fluid neighbour.
     #[inline(always)]
-    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3]) -> [f32; 3] {
-        if BOUND {
+    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3], slip: bool) -> [f32; 3] {
+        if BOUND && !slip {
             self.v.map(|v| 2.0 * v)
         } else {
             dv
@@ -324,7 +327,9 @@ impl Work {
     /// neighbour's phase index.
     #[inline(always)]
     fn gather_fields<const BOUND: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot, n: usize, np: usize) {
-        self.b.gather::<true>(&g.vx, &g.vy, &g.vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
+        let slip = BOUND && nc.slip_walls;
+        let (vx, vy, vz) = if slip { (&g.tvx, &g.tvy, &g.tvz) } else { (&g.vx, &g.vy, &g.vz) };
+        self.b.gather::<true>(vx, vy, vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
         let pha = &nc.phases[me.phase as usize];
         // Local slices, and the real slots apart from the padding: in one loop with a branch
         // on k < n and the Vec headers re-read after every store, this was a tenth of pass 1.
@@ -332,7 +337,7 @@ impl Work {
         let (masses, same, shm) = (&mut self.mass[..np], &mut self.same[..np], &mut self.shm[..np]);
         for k in 0..n {
             (masses[k], same[k], shm[k]) = if BOUND {
-                (nc.mass_bound, 0.0, 1.0)
+                (if slip { g.wmass[j[k] as usize] } else { nc.mass_bound }, 0.0, 1.0)
             } else {
                 let pb = phase[j[k] as usize];
                 let ph = &phases[pb as usize];
@@ -609,7 +614,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
         let (k, nc, me) = (self.k, self.nc, &self.me);
         acc.real += n as u32;
         let ddt_on = nc.ddt.active();
-        if ddt_on && BOUND && nc.ddt.bound_switches_off() {
+        if ddt_on && BOUND && nc.walls_stop_ddt {
             acc.ddt_off = true;
         }
         let sh_on = self.shift_on && !(BOUND && self.bound_cancels);
@@ -638,12 +643,14 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
             }
             let p_vpm = -prs * mass;
             let dv = me.dv::<D3>(b, s);
-            w.c.ar[s] = mass * (dv[0] * fr[0] + dv[1] * fr[1] + dv[2] * fr[2]) * (me.rho * irho_b);
+            // A slip-mode wall's imposed velocity (zero: fixed) in the continuity equation.
+            let dvc = if BOUND && nc.slip_walls { me.v } else { dv };
+            w.c.ar[s] = mass * (dvc[0] * fr[0] + dvc[1] * fr[1] + dvc[2] * fr[2]) * (me.rho * irho_b);
             let drfr = fac * rr2;
             (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
             let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
             w.c.visc[s] = dot * irr;
-            let dvv = me.dv_visc::<BOUND>(dv);
+            let dvv = me.dv_visc::<BOUND>(dv, nc.slip_walls);
             if SPH {
                 let mut gr = [0.0f32; 6];
                 velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
@@ -694,7 +701,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
                 let b = &w.b;
                 let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
                 let dy = if D3 { b.s.dy[s] } else { 0.0 };
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s));
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls);
                 let (eta, mass, irho_b) = (w.eta[s], w.mass[s], b.irho[s]);
                 let a = if CONSTEQ {
                     let fac = w.fac[s];
@@ -874,12 +881,14 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
         // codes it); padding gets mass 0 and a finite η. Real slots and padding in loops of
         // their own, over local slices (as in `Work::gather`).
         if D3 {
-            w.b.gather_vel::<true>(&g.vx, &g.vy, &g.vz, &g.irho, nc.ks2);
+            let slip = BOUND && nc.slip_walls;
+            let (vx, vy, vz) = if slip { (&g.tvx, &g.tvy, &g.tvz) } else { (&g.vx, &g.vy, &g.vz) };
+            w.b.gather_vel::<true>(vx, vy, vz, &g.irho, nc.ks2);
             let (phase, phases, etas, j) = (&g.phase[..], &nc.phases[..], &g.eta[..], &w.b.s.j[..n]);
             let (masses, eta_b) = (&mut w.mass[..np], &mut w.eta[..np]);
             for s in 0..n {
                 (masses[s], eta_b[s]) = if BOUND {
-                    (nc.mass_bound, me.eta)
+                    (if slip { g.wmass[j[s] as usize] } else { nc.mass_bound }, me.eta)
                 } else {
                     let j = j[s] as usize;
                     (phases[phase[j] as usize].mass, if CONSTEQ { 0.0 } else { etas[j] })
@@ -938,7 +947,7 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
                 a = [c * t[0], c * t[1], c * t[2]];
             }
             if !CONSTEQ {
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s));
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls);
                 let eb = w.eta[s];
                 // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
                 // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a

@@ -55,12 +55,16 @@ pub fn pack_pass1(h: &mut Hot, wall: Option<f32>, phase_mass: &[f32]) {
     rec.clear();
     let tens = !h.tens.is_empty();
     let hr = &*h;
+    // Slip-mode mDBC walls: each with its own mass and its tangential velocity.
+    let slip = wall.is_some() && !h.wmass.is_empty();
     rec.par_extend((0..n).into_par_iter().with_min_len(cells::PAR_MIN).map(|i| {
         let (mass, phase) = match wall {
+            Some(_) if slip => (hr.wmass[i], -1.0),
             Some(m) => (m, -1.0),
             None => (phase_mass[hr.phase[i] as usize], hr.phase[i] as f32),
         };
-        Rec([hr.vx[i], hr.vz[i], hr.rho[i], hr.irho[i], hr.press[i], if tens { hr.tens[i] } else { 0.0 }, mass, phase])
+        let (vx, vz) = if slip { (hr.tvx[i], hr.tvz[i]) } else { (hr.vx[i], hr.vz[i]) };
+        Rec([vx, vz, hr.rho[i], hr.irho[i], hr.press[i], if tens { hr.tens[i] } else { 0.0 }, mass, phase])
     }));
     rec.push(PAD1);
     (h.rec, h.rec_layout) = (rec, Layout::Pass1);
