@@ -579,8 +579,8 @@ impl Scene {
                 Vec::new()
             }
             Boundary::Mdbc => {
-                if slip != Slip::Vel0 && motion.is_some() {
-                    bail!("{}: unsupported: mDBC SlipMode {} with moving boundaries (the walls' acceleration in the pressure cloning)", case.file.display(), slip.name());
+                if slip != Slip::Vel0 && motion.is_some() && multiphase.is_some() {
+                    bail!("{}: unsupported: mDBC SlipMode {} with moving boundaries and <nnphases> (the multiphase loops take slip-mode walls as fixed)", case.file.display(), slip.name());
                 }
                 mdbc_normals(case, particles, slip, multiphase.is_some(), &periodic, &mut notes)?
             }

@@ -125,10 +125,26 @@ fn mdbc_wall_pressure_is_hydrostatic() {
     assert!((got[0] - p_ds).abs() < 0.01 * rgh, "rsph's mDBC wall pressure {} against DualSPHysics' {p_ds}", got[0]);
 }
 
-/// The slip modes of DualSPHysics v5.4 (and mDBC with Molteni's DDT) on a 2D dam break,
-/// against the real DualSPHysics v5.4 on the same particles (compat-tests/data/mdbc_dam2d,
-/// PROVENANCE.md): the same steps to 0.2 s, every particle within 1e-5 m at 0.1 s and 1e-3 m
-/// at 0.2 s, and the bottom wall's mean pressure within 2 % of DualSPHysics'.
+/// Mean pressure of the paddle's wet face (ids 435..595 of the paddle cases): its layer
+/// nearest the water, between z = 0.02 and 0.15 m.
+fn paddle_pressure(pd: &PartData) -> f64 {
+    let h = &pd.header;
+    let ids = |i: &usize| (435..595).contains(&pd.idp[*i]);
+    let xmin = (0..pd.npok()).filter(ids).map(|i| pd.pos[i][0]).fold(f64::MAX, f64::min);
+    let p: Vec<f64> = (0..pd.npok())
+        .filter(ids)
+        .filter(|&i| pd.pos[i][0] < xmin + 0.005 && pd.pos[i][2] > 0.02 && pd.pos[i][2] < 0.15)
+        .map(|i| h.b * ((pd.rhop[i] as f64 / h.rhop0).powf(h.gamma) - 1.0))
+        .collect();
+    assert_eq!(p.len(), 12, "paddle face particles");
+    p.iter().sum::<f64>() / p.len() as f64
+}
+
+/// The slip modes of DualSPHysics v5.4 (and mDBC with Molteni's DDT) on a 2D dam break and
+/// on a tank with an oscillating paddle (moving mDBC walls), against the real DualSPHysics
+/// v5.4 on the same particles (compat-tests/data/mdbc_dam2d, PROVENANCE.md): the same steps to
+/// Part 4 (0.2 s; the paddle's 0.4 s), every particle within 1e-5 m at Part 2 and 1e-3 m at
+/// Part 4, and the bottom wall's mean pressure within 2 % of DualSPHysics'.
 #[test]
 fn mdbc_slip_modes_follow_dualsphysics() {
     let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/mdbc_dam2d");
@@ -138,13 +154,25 @@ fn mdbc_slip_modes_follow_dualsphysics() {
         let row = text.lines().find(|l| l.split_whitespace().next() == Some(&format!("{k:05}"))).unwrap_or_else(|| panic!("{}: no PART {k}", run_out.display()));
         row.split_whitespace().nth(2).unwrap().replace(',', "").parse().unwrap()
     };
-    for (name, slip) in [("DamMdbc_s1_d1_v1", "DBC vel=0"), ("DamMdbc_s2_d2_v3", "No-slip"), ("DamMdbc_s3_d1_v1", "Free-slip"), ("DamMdbc_s3_d2_v3", "Free-slip"), ("DamMdbcV_s2", "No-slip")] {
+    // (case, slip mode, time of Part 4, the bottom's wet stretch and its particle count)
+    let dam = |name, slip| (name, slip, "0.2", 0.55, 50);
+    let paddle = |name, slip| (name, slip, "0.4", 0.35, 31);
+    for (name, slip, t4, x1, nwall) in [
+        dam("DamMdbc_s1_d1_v1", "DBC vel=0"),
+        dam("DamMdbc_s2_d2_v3", "No-slip"),
+        dam("DamMdbc_s3_d1_v1", "Free-slip"),
+        dam("DamMdbc_s3_d2_v3", "Free-slip"),
+        dam("DamMdbcV_s2", "No-slip"),
+        paddle("PadMdbc_s1", "DBC vel=0"),
+        paddle("PadMdbc_s2", "No-slip"),
+        paddle("PadMdbc_s3", "Free-slip"),
+    ] {
         let out = scratch(name);
         let gc = out.join("gc").join(name);
         let def = data.join(format!("{name}_Def.xml"));
         assert_eq!(compat_tests::rsph_cli(&["gencase", def.to_str().unwrap(), gc.to_str().unwrap()]), 0);
         let run = out.join("run");
-        assert_eq!(compat_tests::rsph_cli(&["run", gc.to_str().unwrap(), run.to_str().unwrap(), "-tmax:0.2", "-ompthreads:2"]), 0);
+        assert_eq!(compat_tests::rsph_cli(&["run", gc.to_str().unwrap(), run.to_str().unwrap(), &format!("-tmax:{t4}"), "-ompthreads:2"]), 0);
         let run_out = std::fs::read_to_string(run.join("Run.out")).unwrap();
         assert!(run_out.contains(&format!("SlipMode=\"{slip}\"")), "{name}: Run.out names SlipMode {slip}");
         let theirs = data.join("dsph54").join(name);
@@ -153,13 +181,20 @@ fn mdbc_slip_modes_follow_dualsphysics() {
         let d2 = compat_tests::max_distance_by_id(&run.join("data/Part_0004.bi4"), &theirs.join("Part_0004.bi4"));
         let (pa, pb) = (part(&run.join("data"), 4), PartData::read(theirs.join("Part_0004.bi4")).unwrap());
         let eos = |pd: &PartData| [pd.header.rhop0, pd.header.b, pd.header.gamma];
-        let (wa, na) = compat_tests::wall_pressure(&pa, NBOUND, 0.0, 0.05, 0.55, eos(&pa));
-        let (wb, nb) = compat_tests::wall_pressure(&pb, NBOUND, 0.0, 0.05, 0.55, eos(&pb));
-        println!("{name} ({slip}): steps to 0.2 s rsph {a}, DualSPHysics {b}; largest distance {d1:.2e} m at 0.1 s, {d2:.2e} m at 0.2 s; bottom wall pressure at 0.2 s {wa:.1} Pa against {wb:.1} Pa ({:+.3} %)", (wa - wb) / wb * 100.0);
-        assert_eq!(a, b, "{name}: steps to 0.2 s");
-        assert!(d1 < 1e-5 && d2 < 1e-3, "{name}: particles {d1} m (0.1 s) and {d2} m (0.2 s) from DualSPHysics'");
-        assert_eq!((na, nb), (50, 50), "{name}: bottom-layer particles x = 0.05 ... 0.55");
+        let (wa, na) = compat_tests::wall_pressure(&pa, NBOUND, 0.0, 0.05, x1, eos(&pa));
+        let (wb, nb) = compat_tests::wall_pressure(&pb, NBOUND, 0.0, 0.05, x1, eos(&pb));
+        println!("{name} ({slip}): steps to Part 4 ({t4} s) rsph {a}, DualSPHysics {b}; largest distance {d1:.2e} m at Part 2, {d2:.2e} m at Part 4; bottom wall pressure at Part 4 {wa:.1} Pa against {wb:.1} Pa ({:+.3} %)", (wa - wb) / wb * 100.0);
+        assert_eq!(a, b, "{name}: steps to {t4} s");
+        assert!(d1 < 1e-5 && d2 < 1e-3, "{name}: particles {d1} m (Part 2) and {d2} m (Part 4) from DualSPHysics'");
+        assert_eq!((na, nb), (nwall, nwall), "{name}: bottom-layer particles x = 0.05 ... {x1}");
         assert!(((wa - wb) / wb).abs() < 0.02, "{name}: wall pressure {wa} against {wb}");
+        if name.starts_with("Pad") {
+            // The moving paddle's wet face, where the slip modes' pressure cloning takes the
+            // wall's acceleration.
+            let (qa, qb) = (paddle_pressure(&pa), paddle_pressure(&pb));
+            println!("  paddle face pressure at Part 4: rsph {qa:.1} Pa, DualSPHysics {qb:.1} Pa ({:+.3} %)", (qa - qb) / qb * 100.0);
+            assert!(((qa - qb) / qb).abs() < 0.02, "{name}: paddle pressure {qa} against {qb}");
+        }
         let _ = std::fs::remove_dir_all(&out);
     }
 }

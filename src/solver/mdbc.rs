@@ -122,7 +122,8 @@ pub struct SlipConsts {
 
 /// The slip modes' correction of every wall particle of `bd` with a normal: its density,
 /// its mode (`bd.mode`) and, in its hot copy, the mass the fluid sums it with and the
-/// tangential velocity of its viscous terms. `bd.vel` stays the imposed velocity.
+/// tangential velocity of its viscous terms. `bd.vel` stays the imposed velocity; `bd.mace`
+/// (empty: fixed walls) is the walls' acceleration.
 /// (JSphCpu::InteractionMdbc2CorrectionT2 of DualSPHysics v5.4.)
 pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipConsts, src: Source, grid: &Grid, fl: &Group, bd: &mut Group) {
     let support = ks2.sqrt();
@@ -133,7 +134,8 @@ pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipCon
     for v in [&mut h.wmass, &mut h.tvx, &mut h.tvy, &mut h.tvz] {
         v.resize(n, 0.0);
     }
-    let Group { pos, nor, rho, vel, mode, hot, .. } = bd;
+    let Group { pos, nor, rho, vel, mode, hot, mace, .. } = bd;
+    let mace = &mace[..];
     let wall = hot.wmass.par_iter_mut().zip(hot.tvx.par_iter_mut()).zip(hot.tvy.par_iter_mut()).zip(hot.tvz.par_iter_mut());
     rho.par_iter_mut().zip(mode.par_iter_mut()).zip(wall).enumerate().with_min_len(256).for_each(|(i, ((r, md), (((wm, tx), ty), tz)))| {
         let (p, nv, vw) = (pos[i], nor[i], vel[i]);
@@ -177,9 +179,11 @@ pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipCon
         *md = MODE_SLIP;
         let a11 = s.a.a[0][0];
         // Pressure cloning (Mdbc2PressClone): the ghost's pressure plus the hydrostatic step
-        // ρ (g − a)·n̂ to the particle along the unit normal; a fixed wall has no acceleration.
+        // ρ (g − a)·n̂ to the particle along the unit normal, a the wall's acceleration.
         let normpos = -(nv[0] * unit[0] + nv[1] * unit[1] + nv[2] * unit[2]);
-        let gn = c.gravity[0] * unit[0] + c.gravity[1] * unit[1] + c.gravity[2] * unit[2];
+        let a = mace.get(i).copied().unwrap_or([0.0; 3]);
+        let force = [c.gravity[0] - a[0], c.gravity[1] - a[1], c.gravity[2] - a[2]];
+        let gn = force[0] * unit[0] + force[1] * unit[1] + force[2] * unit[2];
         *r = match src {
             Source::Single { .. } => {
                 let rho_ghost = s.ghost_value(c.rho0, c.dp2);

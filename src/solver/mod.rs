@@ -93,6 +93,10 @@ pub struct Group {
     /// mDBC no-slip/free-slip only (boundary group): what the last correction made of each
     /// particle (`mdbc::MODE_*`); its density is held, not integrated, unless MODE_DBC.
     pub mode: Vec<u8>,
+    /// mDBC no-slip/free-slip with moving walls (boundary group; empty otherwise): each
+    /// particle's acceleration over the last motion step, (v^{n+1} − v^n)/dt, for the
+    /// pressure cloning (DualSPHysics' MotionAce).
+    pub mace: Vec<[f32; 3]>,
     /// Cells holding particles of the group, from its last sort.
     pub cells_used: usize,
 }
@@ -1106,7 +1110,14 @@ impl Solver {
     /// Moves the moving boundaries over the step [time, time+dt] that was just integrated.
     fn run_motion(&mut self, dt: f64) -> Result<()> {
         if let Some(m) = &mut self.moving {
+            let slip = self.scene.boundary == Boundary::Mdbc && self.scene.slip != Slip::Vel0;
+            let v0 = if slip { self.bound.vel.clone() } else { Vec::new() };
             m.apply(self.time, dt, &mut self.bound, &self.limits)?;
+            if slip {
+                // JSphCpu::CopyMotionVelAce: in f64 from the f32 velocities, then rounded.
+                let b = &mut self.bound;
+                b.mace = b.vel.iter().zip(&v0).map(|(v, o)| std::array::from_fn(|k| ((v[k] as f64 - o[k] as f64) / dt) as f32)).collect();
+            }
             self.bound_moved = true;
         }
         Ok(())
@@ -1407,6 +1418,9 @@ fn sort_group(grid: &Grid, g: &mut Group, s: &mut Scratch, out: &mut Vec<OutPart
     if !g.nor.is_empty() {
         // Walls are never excluded: the normals need no truncation below.
         cells::permute_via(&mut g.nor, &s.perm, buf);
+    }
+    if !g.mace.is_empty() {
+        cells::permute_via(&mut g.mace, &s.perm, buf);
     }
     for i in keep..g.len() {
         out.push(OutParticle { idp: g.idp[i], pos: g.pos[i], vel: g.vel[i], rho: g.rho[i], motive: g.motive[i] });

@@ -15,6 +15,10 @@
 //!
 //! Boundary neighbours: mass MassBound, the particle's own phase, no-slip v_ab = 2v_a in the
 //! viscous term, and on the SPH path η_b = η_a, τ_b = τ_a — all as DualSPHysics codes them.
+//! rsph's extension, slip-mode mDBC walls (`NnConsts::slip_walls`, [`super::mdbc`]): each
+//! wall with its own mass (0 when switched off) and v_ab = v_a − v_t,b with its tangential
+//! velocity in the viscous term and the velocity gradient (its imposed velocity, zero, in the
+//! continuity equation), so the slide feels the wall at its surface.
 //!
 //! Only scenes with `<nnphases>` run this; the Newtonian loop (`forces.rs`) has none of it.
 //! Both passes run on the batched neighbour loop of [`super::batch`]: a particle's real
