@@ -27,7 +27,28 @@
                 <pointmax x="800" y="0" z="560" />
             </definition>
             <commands>
+                <!-- The walls' surface for mDBC (rsph run ... -mdbc, -mdbc_noslip, -mdbc_freeslip): the ground line
+                     offset by Dp/2 towards the water (mitred at the corners), drawn as shapes only and written
+                     to [CaseName]_hdp_Actual.vtk, from which <normals> gives each wall particle within 2h of it
+                     its normal. The file's walls are DBC (Boundary 1); the normals cost a DBC run nothing. -->
+                <list name="GeometryForNormals">
+                    <setactive drawpoints="0" drawshapes="1" />
+                    <setshapemode>actual | bound</setshapemode>
+                    <setmkbound mk="0" />
+                    <drawextrude closed="false">
+                        <point x="#-337.6662+0.469846*Dp" y="-1" z="#510+0.171010*Dp" />
+                        <point x="#-268.5119+0.439693*Dp" y="-1" z="#320+0.253857*Dp" />
+                        <point x="#83.91+0.233154*Dp" y="-1" z="#-100+0.500000*Dp" />
+                        <point x="#458.755-0.207107*Dp" y="-1" z="#-100+0.500000*Dp" />
+                        <point x="#758.755-0.353553*Dp" y="-1" z="#200+0.353553*Dp" />
+                        <extrude x="0" y="2" z="0" />
+                    </drawextrude>
+                    <shapeout file="hdp" />
+                    <resetdraw />
+                    <setactive drawpoints="1" drawshapes="0" />
+                </list>
                 <mainlist>
+                    <runlist name="GeometryForNormals" />
                     <newvar Bn="#3*Dp" _rem="Wall thickness across each wall (its normal): 3 particles, beyond the kernel's 2h = 2.83 dp" />
                     <setshapemode>actual | bound</setshapemode>
                     <setdrawmode mode="full" />
@@ -104,6 +125,12 @@
                 </mainlist>
             </commands>
         </geometry>
+        <normals>
+            <norgeometry>
+                <geometryfile file="[CaseName]_hdp_Actual.vtk" />
+                <distanceh v="2.0" />
+            </norgeometry>
+        </normals>
     </casedef>
     <execution>
         <special>

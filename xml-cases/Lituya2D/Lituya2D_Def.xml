@@ -24,7 +24,27 @@
                 <pointmax x="2400" y="0" z="1100" />
             </definition>
             <commands>
+                <!-- The walls' surface for mDBC (rsph run ... -mdbc, -mdbc_noslip, -mdbc_freeslip): the ground line
+                     offset by Dp/2 towards the water (mitred at the corners), drawn as shapes only and written
+                     to [CaseName]_hdp_Actual.vtk, from which <normals> gives each wall particle within 2h of it
+                     its normal. The file's walls are DBC (Boundary 1); the normals cost a DBC run nothing. -->
+                <list name="GeometryForNormals">
+                    <setactive drawpoints="0" drawshapes="1" />
+                    <setshapemode>actual | bound</setshapemode>
+                    <setmkbound mk="0" />
+                    <drawextrude closed="false">
+                        <point x="#-640+0.353553*Dp" y="-1" z="#640+0.353553*Dp" />
+                        <point x="#122+0.207107*Dp" y="-1" z="#-122+0.500000*Dp" />
+                        <point x="#1172-0.207107*Dp" y="-1" z="#-122+0.500000*Dp" />
+                        <point x="#2294-0.353553*Dp" y="-1" z="#1000+0.353553*Dp" />
+                        <extrude x="0" y="2" z="0" />
+                    </drawextrude>
+                    <shapeout file="hdp" />
+                    <resetdraw />
+                    <setactive drawpoints="1" drawshapes="0" />
+                </list>
                 <mainlist>
+                    <runlist name="GeometryForNormals" />
                     <newvar Bt="#4*Dp" _rem="Wall thickness measured vertically: 4 particles in every column (2.8 dp across a 45 degree slope, beyond the kernel's 2h = 2.83 dp)" />
                     <setshapemode>actual | bound</setshapemode>
                     <setdrawmode mode="full" />
@@ -93,6 +113,12 @@
         <initials>
             <velocity mkfluid="1" x="47.3762" y="0" z="-47.3762" comment="67 m/s down the slope" units_comment="m/s" />
         </initials>
+        <normals>
+            <norgeometry>
+                <geometryfile file="[CaseName]_hdp_Actual.vtk" />
+                <distanceh v="2.0" />
+            </norgeometry>
+        </normals>
     </casedef>
     <execution>
         <special>
