@@ -67,31 +67,40 @@ impl Source<'_> {
 /// |det A| below which the first-order correction is not trusted.
 const DET_LIMIT: f64 = 1e-3;
 
-/// Sets the density of every wall particle of `bd` that has a normal (`bd.nor`, non-zero) from
-/// the fluid `fl` around its ghost node. `ks2` is the squared support, `mass` the fluid
-/// particle mass, `rho0` the density given where no fluid is near.
-pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, src: Source, rho0: f32, grid: &Grid, fl: &Group, bd: &mut Group) {
-    let support = ks2.sqrt();
+/// Visits the fluid particles of `fl` within the support (`ks2` its square) of the ghost node
+/// of a wall particle at `p` with normal `n`: `f(j, ghost − r_j, r²)`. Distances in f64,
+/// rounded to f32, as DualSPHysics takes them.
+#[inline(always)]
+fn around_ghost<const D3: bool>(grid: &Grid, ks2: f32, fl: &Group, p: [f64; 3], n: [f32; 3], mut f: impl FnMut(usize, [f32; 3], f32)) {
     let o = grid.origin;
+    let g = [p[0] + n[0] as f64, p[1] + n[1] as f64, p[2] + n[2] as f64];
+    let at = [(g[0] - o[0]) as f32, (g[1] - o[1]) as f32, (g[2] - o[2]) as f32];
+    for (lo, hi) in grid.spans(at, ks2.sqrt()).ranges(&fl.begin) {
+        for j in lo..hi {
+            let q = fl.pos[j];
+            let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
+            let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            if rr2 <= ks2 {
+                f(j, d, rr2);
+            }
+        }
+    }
+}
+
+/// Sets the density of every wall particle of `bd` that has a normal (`bd.nor`, non-zero) from
+/// the fluid `fl` around its ghost node (its density, or with phases its pressure: `src`).
+/// `ks2` is the squared support, `rho0` the density given where no fluid is near.
+pub fn correct<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, src: Source, rho0: f32, grid: &Grid, fl: &Group, bd: &mut Group) {
     let Group { pos, nor, rho, .. } = bd;
     rho.par_iter_mut().zip(pos.par_iter()).zip(nor.par_iter()).with_min_len(256).for_each(|((r, p), n)| {
         if *n == [0.0; 3] {
             return;
         }
-        let g = [p[0] + n[0] as f64, p[1] + n[1] as f64, p[2] + n[2] as f64];
-        let at = [(g[0] - o[0]) as f32, (g[1] - o[1]) as f32, (g[2] - o[2]) as f32];
         let mut m = Moments::<D3>::default();
-        for (lo, hi) in grid.spans(at, support).ranges(&fl.begin) {
-            for j in lo..hi {
-                let q = fl.pos[j];
-                let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
-                let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                if rr2 <= ks2 {
-                    let (q, vol, _) = src.terms(j, fl.rho[j]);
-                    m.add_field(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, 1.0);
-                }
-            }
-        }
+        around_ghost::<D3>(grid, ks2, fl, *p, *n, |j, d, rr2| {
+            let (q, vol, _) = src.terms(j, fl.rho[j]);
+            m.add_field(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, 1.0);
+        });
         let got = m.extrapolate([-n[0], -n[1], -n[2]]);
         *r = match src {
             Source::Single { .. } => got.unwrap_or(rho0),
@@ -126,8 +135,6 @@ pub struct SlipConsts {
 /// (empty: fixed walls) is the walls' acceleration.
 /// (JSphCpu::InteractionMdbc2CorrectionT2 of DualSPHysics v5.4.)
 pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipConsts, src: Source, grid: &Grid, fl: &Group, bd: &mut Group) {
-    let support = ks2.sqrt();
-    let o = grid.origin;
     let n = bd.len();
     bd.mode.resize(n, MODE_DBC);
     let h = &mut bd.hot;
@@ -148,20 +155,11 @@ pub fn correct_slip<const D3: bool, K: Kernel>(kernel: &K, ks2: f32, c: &SlipCon
             set(c.mass_bound, vw);
             return;
         }
-        let g = [p[0] + nv[0] as f64, p[1] + nv[1] as f64, p[2] + nv[2] as f64];
-        let at = [(g[0] - o[0]) as f32, (g[1] - o[1]) as f32, (g[2] - o[2]) as f32];
         let mut s = SlipSums::<D3>::default();
-        for (lo, hi) in grid.spans(at, support).ranges(&fl.begin) {
-            for j in lo..hi {
-                let q = fl.pos[j];
-                let d = [(g[0] - q[0]) as f32, if D3 { (g[1] - q[1]) as f32 } else { 0.0 }, (g[2] - q[2]) as f32];
-                let rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                if rr2 <= ks2 {
-                    let (q, vol, m) = src.terms(j, fl.rho[j]);
-                    s.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, m, fl.vel[j]);
-                }
-            }
-        }
+        around_ghost::<D3>(grid, ks2, fl, p, nv, |j, d, rr2| {
+            let (q, vol, m) = src.terms(j, fl.rho[j]);
+            s.add(kernel.w(rr2.sqrt()), kernel.fac(rr2), d, q, vol, m, fl.vel[j]);
+        });
         let unit = {
             let l = (nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]).sqrt();
             [nv[0] / l, nv[1] / l, nv[2] / l]
