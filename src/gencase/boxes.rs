@@ -11,9 +11,11 @@ use super::solid;
 use super::transform::MatrixState;
 use crate::case::commands::{BoxFill, DrawMode};
 
+#[allow(clippy::too_many_arguments)]
 pub fn draw_box(
     lat: &Lattice,
     mat: &MatrixState,
+    mode: DrawMode,
     fill: BoxFill,
     min: DVec3,
     max: DVec3,
@@ -21,30 +23,35 @@ pub fn draw_box(
     out: &mut Vec<usize>,
 ) {
     if layers.is_empty() {
-        one_box(lat, mat, fill, min, max, out);
+        one_box(lat, mat, mode, fill, min, max, out);
     } else {
         // Each layer redraws the box grown (positive) or shrunk (negative) by v*dp.
         for &v in layers {
             let d = DVec3::splat(v * lat.dp);
             let (lo, hi) = (min - d, max + d);
             if lo.cmple(hi).all() {
-                one_box(lat, mat, fill, lo, hi, out);
+                one_box(lat, mat, mode, fill, lo, hi, out);
             }
         }
     }
 }
 
-fn one_box(lat: &Lattice, mat: &MatrixState, fill: BoxFill, min: DVec3, max: DVec3, out: &mut Vec<usize>) {
+fn one_box(lat: &Lattice, mat: &MatrixState, mode: DrawMode, fill: BoxFill, min: DVec3, max: DVec3, out: &mut Vec<usize>) {
     if mat.is_axis_aligned() {
         let a = mat.point(min);
         let b = mat.point(max);
-        aligned_box(lat, fill, a.min(b), a.max(b), out);
+        aligned_box(lat, mode, fill, a.min(b), a.max(b), out);
     } else {
         rotated_box(lat, mat, fill, min, max, out);
     }
 }
 
-fn aligned_box(lat: &Lattice, fill: BoxFill, min: DVec3, max: DVec3, out: &mut Vec<usize>) {
+/// A solid box (`<boxfill>solid`) in the draw mode: `full` every lattice point of its bounds,
+/// `solid` those off its outer planes, `face` those on them (the real GenCase v5.4: a
+/// 1 x 0.3 box at dp 0.05 in 2D is 21 x 7 points full, 19 x 5 solid, the 52 of its outline
+/// face; its bounds snapped to the lattice first, as a box 0.01-0.99 gives the same points).
+/// In 2D y has no outer planes.
+fn aligned_box(lat: &Lattice, mode: DrawMode, fill: BoxFill, min: DVec3, max: DVec3, out: &mut Vec<usize>) {
     let Some(r) = lat.box_cells(min, max) else { return };
     let mut push_range = |rx: (usize, usize), ry: (usize, usize), rz: (usize, usize)| {
         for k in rz.0..=rz.1 {
@@ -56,7 +63,30 @@ fn aligned_box(lat: &Lattice, fill: BoxFill, min: DVec3, max: DVec3, out: &mut V
         }
     };
     if fill.solid {
-        push_range(r[0], r[1], r[2]);
+        let outer = |ax: usize| !(ax == 1 && lat.data2d);
+        match mode {
+            DrawMode::Solid => {
+                let inner = |ax: usize| if outer(ax) { (r[ax].0 + 1, r[ax].1.saturating_sub(1)) } else { r[ax] };
+                let (ix, iy, iz) = (inner(0), inner(1), inner(2));
+                if ix.0 <= ix.1 && iy.0 <= iy.1 && iz.0 <= iz.1 && r.iter().enumerate().all(|(a, v)| !outer(a) || v.1 >= v.0 + 2) {
+                    push_range(ix, iy, iz);
+                }
+            }
+            DrawMode::Face => {
+                for k in r[2].0..=r[2].1 {
+                    for j in r[1].0..=r[1].1 {
+                        for i in r[0].0..=r[0].1 {
+                            let on = |ax: usize, c: usize| outer(ax) && (c == r[ax].0 || c == r[ax].1);
+                            if on(0, i) || on(1, j) || on(2, k) {
+                                out.push(lat.index(i, j, k));
+                            }
+                        }
+                    }
+                }
+            }
+            // Wire is refused before drawing (`rasterise`).
+            DrawMode::Full | DrawMode::Wire => push_range(r[0], r[1], r[2]),
+        }
         return;
     }
     // A face is drawn only where its plane is inside the lattice: a box reaching past the
@@ -143,7 +173,7 @@ mod tests {
         let lat = lat2d();
         let fill = BoxFill { bottom: true, left: true, right: true, front: true, back: true, ..Default::default() };
         let mut out = Vec::new();
-        draw_box(&lat, &MatrixState::default(), fill, DVec3::new(0.0, -1.0, 0.0), DVec3::new(4.0, 1.0, 3.0), &[], &mut out);
+        draw_box(&lat, &MatrixState::default(), DrawMode::Full, fill, DVec3::new(0.0, -1.0, 0.0), DVec3::new(4.0, 1.0, 3.0), &[], &mut out);
         out.sort();
         out.dedup();
         assert_eq!(out.len(), 1001);
@@ -156,13 +186,13 @@ mod tests {
         let lat = Lattice::new(0.01, None, DVec3::ZERO, DVec3::ONE, false);
         let fill = BoxFill { bottom: true, top: true, left: true, right: true, front: true, back: true, ..Default::default() };
         let mut out = Vec::new();
-        draw_box(&lat, &MatrixState::default(), fill, DVec3::new(0.4975, 0.4975, 0.0), DVec3::new(0.5025, 0.5025, 0.062), &[], &mut out);
+        draw_box(&lat, &MatrixState::default(), DrawMode::Full, fill, DVec3::new(0.4975, 0.4975, 0.0), DVec3::new(0.5025, 0.5025, 0.062), &[], &mut out);
         out.sort();
         out.dedup();
         assert_eq!(out, vec![lat.index(50, 50, 0), lat.index(50, 50, 6)]);
         // A plate (one degenerate axis) is unchanged: its bottom and top faces cover it.
         let mut out = Vec::new();
-        draw_box(&lat, &MatrixState::default(), fill, DVec3::new(0.1, 0.1, 0.5), DVec3::new(0.2, 0.3, 0.5), &[], &mut out);
+        draw_box(&lat, &MatrixState::default(), DrawMode::Full, fill, DVec3::new(0.1, 0.1, 0.5), DVec3::new(0.2, 0.3, 0.5), &[], &mut out);
         out.sort();
         out.dedup();
         assert_eq!(out.len(), 11 * 21);
@@ -178,7 +208,7 @@ mod tests {
         let mut out = Vec::new();
         for _ in 0..12 {
             let min = DVec3::new(0.495, 0.96, 0.02);
-            draw_box(&lat, &m, all, min, min + DVec3::new(0.01, 0.03, 0.005), &[], &mut out);
+            draw_box(&lat, &m, DrawMode::Full, all, min, min + DVec3::new(0.01, 0.03, 0.005), &[], &mut out);
             m.apply(&crate::case::commands::Transform::RotateLine { ang: 30.0, p1: DVec3::new(0.5, 0.5, 0.0), p2: DVec3::new(0.5, 0.5, 1.0) })
                 .unwrap();
         }
@@ -197,9 +227,9 @@ mod tests {
         m.apply(&crate::case::commands::Transform::Rotate { ang: 90.0, axis: DVec3::Z }).unwrap();
         let fill = BoxFill { solid: true, ..Default::default() };
         let (mut a, mut b) = (Vec::new(), Vec::new());
-        draw_box(&lat, &m, fill, DVec3::ZERO, DVec3::new(1.0, 0.5, 0.3), &[], &mut a);
+        draw_box(&lat, &m, DrawMode::Full, fill, DVec3::ZERO, DVec3::new(1.0, 0.5, 0.3), &[], &mut a);
         // GenCase's quarter turn about +z takes (x, y) to (y, -x).
-        draw_box(&lat, &MatrixState::default(), fill, DVec3::new(0.0, -1.0, 0.0), DVec3::new(0.5, 0.0, 0.3), &[], &mut b);
+        draw_box(&lat, &MatrixState::default(), DrawMode::Full, fill, DVec3::new(0.0, -1.0, 0.0), DVec3::new(0.5, 0.0, 0.3), &[], &mut b);
         a.sort();
         a.dedup();
         b.sort();

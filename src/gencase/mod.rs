@@ -102,7 +102,17 @@ pub fn rasterise(p: &Painter, shape: &Shape, at: &Loc) -> Result<Vec<usize>, Cas
     let (lat, mat, mode) = (&p.canvas.lat, &p.mat, p.mode);
     let mut out = Vec::new();
     match shape {
-        Shape::Box { fill, min, size, layers } => boxes::draw_box(lat, mat, *fill, *min, *min + *size, layers, &mut out),
+        Shape::Box { fill, min, size, layers } => {
+            // GenCase's solid and face modes of a box were found on axis-aligned 2D boxes only: in
+            // 3D (a 1 x 1 x 0.3 box at dp 0.05, mode solid) GenCase keeps two of its four
+            // vertical edges, (xmin, ymax) and (xmax, ymin), in the solid (1,815 points against
+            // the 1,805 inside its faces), which rsph does not reproduce.
+            if fill.solid && (mode == DrawMode::Wire || (mode != DrawMode::Full && (!mat.is_axis_aligned() || !lat.data2d))) {
+                let how = if mode == DrawMode::Wire { "" } else if lat.data2d { " under a rotation" } else { " in 3D" };
+                return Err(CaseError::bad(at.clone(), format!("unsupported: a solid <drawbox> in draw mode {mode:?}{how} (rsph draws a solid box as GenCase does in mode full, and in modes solid and face axis-aligned in 2D; GenCase draws mode solid by default and after <resetdraw/>); set <setdrawmode mode=\"full\"/> or tell us the case")));
+            }
+            boxes::draw_box(lat, mat, mode, *fill, *min, *min + *size, layers, &mut out)
+        }
         Shape::Points(pts) => line::points(lat, mat, pts, &mut out),
         Shape::Lines(pts) => line::polyline(lat, mat, pts, &mut out),
         // Open surfaces are faces whatever the draw mode.
@@ -156,7 +166,10 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
     let mut p = Painter {
         canvas: Canvas::new(lat),
         sel: MkSel::Bound(0),
-        mode: DrawMode::Full,
+        // GenCase v5.4 draws `solid` until told otherwise, and `<resetdraw/>` goes back to it:
+        // a 1 x 0.3 box at dp 0.05 with no <setdrawmode> gives 19 x 5 points (its surface
+        // points left out), as with mode="solid", against 21 x 7 with mode="full".
+        mode: DrawMode::Solid,
         mat: MatrixState::default(),
         active: true,
         free_draw: false,
@@ -192,7 +205,7 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
             }
             CmdKind::ResetDraw => {
                 p.mat = MatrixState::default();
-                p.mode = DrawMode::Full;
+                p.mode = DrawMode::Solid;
                 p.active = true;
                 p.free_draw = false;
                 p.record_shapes = true;
