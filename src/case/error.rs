@@ -27,7 +27,8 @@ impl fmt::Display for Loc {
 
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum CaseError {
-    #[error("{0}")]
+    // Transparent: with "{0}" and #[from] (a source) the message printed twice in a chain.
+    #[error(transparent)]
     Xml(#[from] super::xml::XmlError),
     #[error("{at}: {msg}")]
     Bad { at: Loc, msg: String },
