@@ -339,7 +339,7 @@ fn floating(case: &Case, ps: &ParticleSet, u: &FloatingUse) -> Result<Option<Sce
 }
 
 /// What an mDBC run needs of its case, checked as DualSPHysics v5.4 checks it
-/// (JSph::ConfigBoundNormals): SlipMode 1, normals in the input or from
+/// (JSph::ConfigBoundNormals): no NoPenetration with the slip modes, normals in the input or from
 /// `<boundnormal_set>`, at least one boundary particle with a normal; the count of those
 /// without one goes to Run.out. Returns the resolved `<boundnormal_set>`s.
 fn mdbc_normals(case: &Case, ps: &ParticleSet, slip: Slip, multiphase: bool, periodic: &[Option<[f64; 3]>; 3], notes: &mut Vec<String>) -> Result<Vec<crate::solver::initialize::InitNormal>> {

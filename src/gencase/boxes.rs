@@ -68,7 +68,7 @@ fn aligned_box(lat: &Lattice, mode: DrawMode, fill: BoxFill, min: DVec3, max: DV
             DrawMode::Solid => {
                 let inner = |ax: usize| if outer(ax) { (r[ax].0 + 1, r[ax].1.saturating_sub(1)) } else { r[ax] };
                 let (ix, iy, iz) = (inner(0), inner(1), inner(2));
-                if ix.0 <= ix.1 && iy.0 <= iy.1 && iz.0 <= iz.1 && r.iter().enumerate().all(|(a, v)| !outer(a) || v.1 >= v.0 + 2) {
+                if ix.0 <= ix.1 && iy.0 <= iy.1 && iz.0 <= iz.1 {
                     push_range(ix, iy, iz);
                 }
             }

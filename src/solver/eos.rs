@@ -75,6 +75,20 @@ mod tests {
 
     /// A phase at its rest density has no pressure in DualSPHysics-NNewtonian; the v5.4
     /// reciprocal form leaves one for ρ0 = 2640.
+    /// `density` inverts `press` (mDBC with phases sets a wall's density from a pressure).
+    #[test]
+    fn density_inverts_press() {
+        for t in [Tait::new(1115537.125, 1000.0, 7.0), Tait::multiphase(600.0f64.powi(2) * 2640.0 / 7.0, 2640.0, 7.0)] {
+            for p in [-2.0e5f32, 0.0, 3924.0, 1.0e6] {
+                let back = t.press(t.density(p));
+                println!("p {p} Pa -> rho {} -> p {back} Pa", t.density(p));
+                assert!((back - p).abs() <= 1e-5 * t.b, "{p} -> {back}");
+            }
+        }
+        let t = Tait::new(1115537.125, 1000.0, 7.0);
+        assert!((t.density(-10.0 * t.b) as f64 - 1000.0 * 0.1f64.powf(1.0 / 7.0)).abs() < 1e-3, "tension is floored");
+    }
+
     #[test]
     fn multiphase_rest_density_gives_zero_pressure() {
         for rho0 in [1000.0f64, 1650.0, 2600.0, 2640.0, 1197.85] {

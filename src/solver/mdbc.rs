@@ -26,7 +26,8 @@
 //! density is held, not integrated, between corrections.
 //!
 //! The correction runs where DualSPHysics runs it: before the interaction of every Verlet step
-//! and of every Symplectic predictor (not the corrector, `JSphCpuSingle::MdbcBoundCorrection`).
+//! and of every Symplectic predictor, and in the slip modes also of the corrector
+//! (`JSphCpuSingle::MdbcBoundCorrection`, MdbcCorrector).
 //! Distances are taken in f64 and rounded to f32, the density sums are f32 and the matrix is
 //! summed, inverted and applied in f64, as there.
 
@@ -35,6 +36,7 @@ use rayon::prelude::*;
 use super::cells::Grid;
 use super::eos::Tait;
 use super::kernel::Kernel;
+use super::multiphase::PhaseHot;
 use super::Group;
 
 /// What the ghost node is interpolated from.
@@ -44,9 +46,9 @@ pub enum Source<'a> {
     Single { mass: f32 },
     /// rsph's extension to `<nnphases>`: the pressure, which is continuous across the phases'
     /// interfaces where the density jumps (a slide 2.6 times as dense as the water), each
-    /// particle with its phase's mass (`phase_mass[phase[j]]`, `press` its EOS pressure); the
+    /// particle with its phase's mass (`phases[phase[j]]`, `press` its EOS pressure); the
     /// wall particle's density is then the one its own EOS (`wall`) gives that pressure.
-    Phases { phase_mass: &'a [f32], phase: &'a [u8], press: &'a [f32], wall: Tait },
+    Phases { phases: &'a [PhaseHot], phase: &'a [u8], press: &'a [f32], wall: Tait },
 }
 
 impl Source<'_> {
@@ -55,8 +57,8 @@ impl Source<'_> {
     fn terms(&self, j: usize, rho_j: f32) -> (f32, f32, f32) {
         match *self {
             Source::Single { mass } => (mass, mass / rho_j, mass),
-            Source::Phases { phase_mass, phase, press, .. } => {
-                let m = phase_mass[phase[j] as usize];
+            Source::Phases { phases, phase, press, .. } => {
+                let m = phases[phase[j] as usize].mass;
                 let vol = m / rho_j;
                 (vol * press[j], vol, m)
             }
@@ -420,7 +422,7 @@ mod tests {
                 if rr2 <= ks2 {
                     let rj = rho_at(q[2]) as f32;
                     let mass = (rj as f64 * dp * dp) as f32;
-                    // One mass per particle here: add() takes it per call.
+                    // One mass per particle here: add_field() takes it per call.
                     m.add_field(k.w(rr2.sqrt()), k.fac(rr2), d, mass, mass / rj, 1.0);
                     shepard.0 += (mass * k.w(rr2.sqrt())) as f64;
                     shepard.1 += (k.w(rr2.sqrt()) * mass / rj) as f64;

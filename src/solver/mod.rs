@@ -1065,10 +1065,9 @@ impl Solver {
         let s = &self.scene;
         let (h, d3) = (self.tc.h, s.dim == Dim::D3);
         let (ks2, rho0) = (self.pc.ks2, s.rho0 as f32);
-        let phase_mass: Vec<f32> = self.nn.as_ref().map_or(Vec::new(), |nn| nn.consts.phases.iter().map(|p| p.mass).collect());
         let src = match &self.nn {
             None => mdbc::Source::Single { mass: self.pc.mass_fluid },
-            Some(_) => mdbc::Source::Phases { phase_mass: &phase_mass, phase: &self.fluid.phase, press: &self.fluid.hot.press, wall: self.tait },
+            Some(nn) => mdbc::Source::Phases { phases: &nn.consts.phases, phase: &self.fluid.phase, press: &self.fluid.hot.press, wall: self.tait },
         };
         let (grid, fl, bd) = (&self.search, &self.fluid, &mut self.bound);
         if s.slip != Slip::Vel0 {

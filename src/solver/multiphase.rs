@@ -332,7 +332,7 @@ impl Work {
     #[inline(always)]
     fn gather_fields<const BOUND: bool, K: Kernel>(&mut self, nc: &NnConsts, me: &Me, g: &Hot, n: usize, np: usize) {
         let slip = BOUND && nc.slip_walls;
-        let (vx, vy, vz) = if slip { (&g.tvx, &g.tvy, &g.tvz) } else { (&g.vx, &g.vy, &g.vz) };
+        let [vx, vy, vz] = viscous_vel(g, slip);
         self.b.gather::<true>(vx, vy, vz, &g.rho, &g.irho, &g.press, if K::TENSILE { &g.tens } else { &[] }, nc.ks2);
         let pha = &nc.phases[me.phase as usize];
         // Local slices, and the real slots apart from the padding: in one loop with a branch
@@ -353,6 +353,17 @@ impl Work {
         for k in n..np {
             (masses[k], same[k], shm[k]) = (0.0, 0.0, 0.0);
         }
+    }
+}
+
+/// The velocity a group's particles enter the pair terms with: a slip-mode wall's tangential
+/// one (`slip`), else the particle's.
+#[inline(always)]
+fn viscous_vel(g: &Hot, slip: bool) -> [&[f32]; 3] {
+    if slip {
+        [&g.tvx, &g.tvy, &g.tvz]
+    } else {
+        [&g.vx, &g.vy, &g.vz]
     }
 }
 
@@ -886,7 +897,7 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
         // their own, over local slices (as in `Work::gather`).
         if D3 {
             let slip = BOUND && nc.slip_walls;
-            let (vx, vy, vz) = if slip { (&g.tvx, &g.tvy, &g.tvz) } else { (&g.vx, &g.vy, &g.vz) };
+            let [vx, vy, vz] = viscous_vel(g, slip);
             w.b.gather_vel::<true>(vx, vy, vz, &g.irho, nc.ks2);
             let (phase, phases, etas, j) = (&g.phase[..], &nc.phases[..], &g.eta[..], &w.b.s.j[..n]);
             let (masses, eta_b) = (&mut w.mass[..np], &mut w.eta[..np]);
