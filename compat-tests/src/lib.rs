@@ -85,8 +85,7 @@ pub fn max_distance_by_id(a: &Path, b: &Path) -> f64 {
 
 /// `(kind, mk, count)` blocks of a GenCase output xml's `<execution><particles>`.
 pub fn gencase_blocks(xml: &Path) -> anyhow::Result<Vec<(String, u16, u64)>> {
-    let case = rsph::case::Case::load(xml)?;
-    let p = case.particles.ok_or_else(|| anyhow::anyhow!("{}: no <particles>", xml.display()))?;
+    let p = rsph::case::read_gencase_blocks(xml)?.0.ok_or_else(|| anyhow::anyhow!("{}: no <particles>", xml.display()))?;
     Ok(p.blocks.iter().map(|b| (b.kind.xml_name().to_string(), b.mk, b.count)).collect())
 }
 
@@ -234,4 +233,130 @@ pub fn wall_pressure(pd: &rsph::io::partdata::PartData, nbound: u32, z: f64, x0:
         .map(|i| b * ((pd.rhop[i] as f64 / rho0).powf(gamma) - 1.0))
         .collect();
     (p.iter().sum::<f64>() / p.len().max(1) as f64, p.len())
+}
+
+/// An order-free summary of one mk block's particles, compact enough to keep for cases whose
+/// GenCase `.bi4` is too large to store: count, bounding box, first and second moments about
+/// the box's lower corner, and, for mDBC cases, how many normals are given and their sums.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlockPrint {
+    pub mk: u16,
+    pub kind: String,
+    pub count: u64,
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+    pub s1: [f64; 3],
+    pub s2: [f64; 3],
+    /// Normals given (non-zero), the sum of the vectors and of their lengths.
+    pub normals: Option<(u64, [f64; 3], f64)>,
+}
+
+/// The [`BlockPrint`]s of a particle set whose particles are given by id; `blocks` are
+/// `(kind, mk, count)` in id order (ids of a block are consecutive, as GenCase numbers them);
+/// `nor` the mDBC normals by id (boundary ids only) when the case has them.
+pub fn block_prints(blocks: &[(String, u16, u64)], idp: &[u32], pos: &[[f64; 3]], nor: Option<&[[f32; 3]]>) -> Vec<BlockPrint> {
+    let mut first = Vec::with_capacity(blocks.len());
+    let mut begin = 0u64;
+    for b in blocks {
+        first.push(begin);
+        begin += b.2;
+    }
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); blocks.len()];
+    for (k, &id) in idp.iter().enumerate() {
+        let b = first.partition_point(|&f| f <= id as u64).saturating_sub(1);
+        members[b].push(k);
+    }
+    blocks.iter().zip(&members).map(|((kind, mk, _), ks)| {
+        let mut min = [f64::INFINITY; 3];
+        let mut max = [f64::NEG_INFINITY; 3];
+        for &k in ks {
+            for c in 0..3 {
+                min[c] = min[c].min(pos[k][c]);
+                max[c] = max[c].max(pos[k][c]);
+            }
+        }
+        let (mut s1, mut s2) = ([0.0; 3], [0.0; 3]);
+        for &k in ks {
+            for c in 0..3 {
+                let d = pos[k][c] - min[c];
+                s1[c] += d;
+                s2[c] += d * d;
+            }
+        }
+        let normals = nor.map(|nor| {
+            let (mut n, mut sum, mut len) = (0u64, [0.0; 3], 0.0);
+            for &k in ks {
+                let Some(v) = nor.get(idp[k] as usize) else { continue };
+                if v.iter().any(|&x| x != 0.0) {
+                    n += 1;
+                    for c in 0..3 {
+                        sum[c] += v[c] as f64;
+                    }
+                    len += v.iter().map(|&x| (x as f64).powi(2)).sum::<f64>().sqrt();
+                }
+            }
+            (n, sum, len)
+        });
+        BlockPrint { mk: *mk, kind: kind.clone(), count: ks.len() as u64, min, max, s1, s2, normals }
+    }).collect()
+}
+
+impl BlockPrint {
+    /// One tab-separated line; f64 values in Rust's shortest round-trip form.
+    pub fn to_line(&self) -> String {
+        let f = |v: &[f64]| v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join("\t");
+        let mut s = format!("{}\t{}\t{}\t{}\t{}\t{}\t{}", self.mk, self.kind, self.count, f(&self.min), f(&self.max), f(&self.s1), f(&self.s2));
+        if let Some((n, sum, len)) = self.normals {
+            s += &format!("\t{n}\t{}\t{len:?}", f(&sum));
+        }
+        s
+    }
+
+    pub fn from_line(line: &str) -> anyhow::Result<BlockPrint> {
+        let c: Vec<&str> = line.split('\t').collect();
+        anyhow::ensure!(c.len() == 15 || c.len() == 20, "fingerprint line with {} columns: {line}", c.len());
+        let num = |i: usize| -> anyhow::Result<f64> { Ok(c[i].parse()?) };
+        let v3 = |i: usize| -> anyhow::Result<[f64; 3]> { Ok([num(i)?, num(i + 1)?, num(i + 2)?]) };
+        let normals = if c.len() == 20 { Some((c[15].parse()?, v3(16)?, num(19)?)) } else { None };
+        Ok(BlockPrint { mk: c[0].parse()?, kind: c[1].to_string(), count: c[2].parse()?, min: v3(3)?, max: v3(6)?, s1: v3(9)?, s2: v3(12)?, normals })
+    }
+
+    /// Why `self` (rsph's) is not `want` (GenCase's) for particles on a lattice of spacing
+    /// `dp`: positions may differ by round-off (1e-6 dp each, summed), normals by 1e-4 dp each.
+    pub fn differs_from(&self, want: &BlockPrint, dp: f64) -> Option<String> {
+        let id = format!("mk {} ({})", want.mk, want.kind);
+        if self.count != want.count {
+            return Some(format!("{id}: {} particles, GenCase {}", self.count, want.count));
+        }
+        let n = self.count.max(1) as f64;
+        let tol = 1e-6 * dp;
+        for c in 0..3 {
+            let ext = (want.max[c] - want.min[c]).abs().max(dp);
+            let checks = [
+                ("min", self.min[c], want.min[c], tol),
+                ("max", self.max[c], want.max[c], tol),
+                ("sum", self.s1[c], want.s1[c], tol * n),
+                ("sum of squares", self.s2[c], want.s2[c], 2.0 * tol * ext * n),
+            ];
+            for (what, a, b, t) in checks {
+                if (a - b).abs() > t {
+                    return Some(format!("{id}: positions' {what} along {} {a:.9e} vs GenCase {b:.9e}", ["x", "y", "z"][c]));
+                }
+            }
+        }
+        match (self.normals, want.normals) {
+            (_, None) => None,
+            (None, Some(_)) => Some(format!("{id}: GenCase gives mDBC normals, rsph none")),
+            (Some((na, sa, la)), Some((nb, sb, lb))) => {
+                let t = 1e-4 * dp * n;
+                if na != nb {
+                    Some(format!("{id}: {na} particles with a normal, GenCase {nb}"))
+                } else if (0..3).any(|c| (sa[c] - sb[c]).abs() > t) || (la - lb).abs() > t {
+                    Some(format!("{id}: normals' sum {sa:?} vs GenCase {sb:?}"))
+                } else {
+                    None
+                }
+            }
+        }
+    }
 }

@@ -189,6 +189,24 @@ pub fn resolve_xml_path(p: &Path) -> PathBuf {
     }
 }
 
+/// The `<execution><particles>` blocks and `<constants>` of a GenCase output, read without the
+/// rest of the file: what a particle set is compared by, even where the execution section
+/// holds something the solver's reader refuses.
+pub fn read_gencase_blocks(path: &Path) -> Result<(Option<ParticlesDef>, Option<Constants>), CaseError> {
+    let doc = Document::load(&resolve_xml_path(path))?;
+    let mut cx = Ctx::new(&doc.file.display().to_string());
+    let (mut particles, mut constants) = (None, None);
+    if let Some(e) = doc.root.child("execution") {
+        if let Some(p) = e.child("particles") {
+            particles = Some(read_particles(&mut cx, p)?);
+        }
+        if let Some(c) = e.child("constants") {
+            constants = Some(Constants::read_execution(&cx, c)?);
+        }
+    }
+    Ok((particles, constants))
+}
+
 impl Case {
     pub fn load(path: &Path) -> Result<Case, CaseError> {
         Self::load_dp(path, None)

@@ -55,13 +55,13 @@ impl<const CAP: usize> Slots<CAP> {
     pub fn append<I: Isa, const D3: bool>(&mut self, x: f32, y: f32, z: f32, base: usize, xs: &[f32], ys: &[f32], zs: &[f32], ks2: f32) {
         #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
         return self.append_avx512::<D3>(x, y, z, base, xs, ys, zs, ks2);
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(all(target_arch = "x86_64", not(target_feature = "avx512f")))]
         if I::AVX2 {
             // SAFETY: `I::AVX2` instances run only on CPUs with AVX2, inside a function
             // compiled with it (`Isa::run`), or are built for a target that has it.
             return unsafe { self.append_avx2::<D3>(x, y, z, base, xs, ys, zs, ks2) };
         }
-        #[allow(unreachable_code)]
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx512f")))]
         self.append_scalar::<D3>(x, y, z, base, xs, ys, zs, ks2);
     }
 

@@ -1,0 +1,202 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:34:44">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0.4" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="248" fluidcount="2" />
+        <geometry>
+            <definition dp="0.005" comment="Initial inter-particle distance" units_comment="metres (m)">
+                <pointmin x="-1" y="0" z="-1" />
+                <pointmax x="3" y="0" z="2" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>actual | bound</setshapemode>
+                    <setdrawmode mode="full" />
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>left|bottom|right</boxfill>
+                        <point x="0.0" y="-0.1" z="0" />
+                        <size x="1.9" y="0.2" z="0.25" />
+                    </drawbox>
+                    <move x="1.0" y="0" z="0.1" />
+                    <setmkbound mk="20" />
+                    <drawprism>
+                        <point x="0.60" z="0.1" y="-0.1" />
+                        <point x="0" z="0.1" y="-0.1" />
+                        <point x="0.1" z="0" y="-0.1" />
+                        <point x="0.57" z="0" y="-0.1" />
+                        <point x="0.60" z="0.1" y="0" />
+                        <point x="0" z="0.1" y="0" />
+                        <point x="0.1" z="0" y="0" />
+                        <point x="0.52" z="0" y="0" />
+                    </drawprism>
+                    <setmkbound mk="21" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.67" y="-0.1" z="0.04" />
+                        <size x="0.17" y="0.2" z="0.01" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.75" y="-0.1" z="-0.04" />
+                        <size x="0.01" y="0.2" z="0.17" />
+                    </drawbox>
+                    <matrixreset />
+                    <setmkfluid mk="0" />
+                    <fillbox x="1.1" y="0" z="0.04">
+                        <modefill>void</modefill>
+                        <point x="0" y="-1" z="-1" />
+                        <size x="3" y="2" z="1.15" />
+                    </fillbox>
+                    <shapeout file="" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <floatings>
+            <floating mkbound="20" relativeweight="0.5" property="soft-wood" />
+            <floating mkbound="21" relativeweight="0.5" property="steel">
+                <angularvel>
+                    <vel time="0" x="0" y="0" z="0" />
+                    <vel time="2" x="0" y="-4" z="0" />
+                </angularvel>
+            </floating>
+        </floatings>
+        <properties>
+            <propertyfile file="Floating_Materials.xml" path="materials" />
+        </properties>
+    </casedef>
+    <execution>
+        <special>
+            <chrono>
+                <_savedata value="0.02" comment="Saves CSV with data exchange for each time interval (0=all steps)" />
+                <schemescale value="1" comment="Scale used to create the initial scheme of Chrono objects (default=1)" />
+                <collision activate="false">
+                    <distancedp value="0.05" comment="Allowed collision overlap according Dp (default=0.5)" />
+                    <contactmethod value="0" comment="Contact method type. 0:NSC (Non Smooth Contacts), 1:SMC (SMooth Contacts). (default=0)" />
+                </collision>
+                <bodyfloating id="ship" mkbound="20" _modelfile="AutoActual" />
+                <bodyfloating id="propeller" mkbound="21" _modelfile="AutoActual" />
+                <link_hinge idbody1="ship" idbody2="propeller">
+                    <rotpoint x="1.755" y="0" z="0.145" comment="Point for rotation" />
+                    <rotvector x="0" y="1" z="0" comment="Vector direction for rotation" />
+                    <stiffness value="0" comment="Torsional stiffness [Nm/rad]" />
+                    <damping value="0" comment="Torsional damping [Nms/rad]" />
+                </link_hinge>
+            </chrono>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.05" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="1" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DensityDT" value="2" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="0" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-2" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="0" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="3" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="10" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.01" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default + 50%" />
+            </simulationdomain>
+        </parameters>
+        <particles np="12791" nb="2853" nbf="481" mkboundfirst="3" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="0" y="0" z="0" />
+                    <posmax x="1.9" y="0" z="0.25" />
+                </positions>
+                <fixed count="481" id="0-480" mkcount="1" mkvalues="3" />
+                <floating count="2372" id="481-2852" mkcount="2" mkvalues="23-24" />
+                <fluid count="9938" id="2853-12790" mkcount="1" mkvalues="1" />
+            </_summary>
+            <fixed mkbound="0" mk="3" begin="0" count="481" />
+            <floating mkbound="20" mk="23" begin="481" count="2171" property="soft-wood">
+                <massbody value="27.1375" units_comment="kg" />
+                <masspart value="0.025" units_comment="kg" />
+                <center x="1.30564" y="0" z="0.153201" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.0245875" v12="0" v13="0.00240426" />
+                    <values v21="0" v22="0.649292" v23="0" />
+                    <values v31="0.00240426" v32="0" v33="0.624705" />
+                </inertia>
+            </floating>
+            <floating mkbound="21" mk="24" begin="2652" count="201" property="steel">
+                <massbody value="2.5125" units_comment="kg" />
+                <masspart value="0.025" units_comment="kg" />
+                <center x="1.755" y="0" z="0.145" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.00336687" v12="0" v13="4.06576e-21" />
+                    <values v21="0" v22="0.00673375" v23="0" />
+                    <values v31="4.06576e-21" v32="0" v33="0.00336687" />
+                </inertia>
+                <angularvel units_comment="rad/s">
+                    <vel time="0" x="0" y="0" z="0" />
+                    <vel time="2" x="0" y="-4" z="0" />
+                </angularvel>
+            </floating>
+            <fluid mkfluid="0" mk="1" begin="2853" count="9938" />
+            <properties>
+                <links>
+                    <link mk="23" property="soft-wood" />
+                    <link mk="24" property="steel" />
+                </links>
+                <property name="soft-wood">
+                    <Young_Modulus value="70000000.0" comment="Young Modulus (N/m2)" />
+                    <PoissonRatio value="0.10" comment="Poisson Ratio (-)" />
+                    <Restitution_Coefficient value="0.50" comment="Restitution Coefficient (-)" />
+                    <Kfric value="0.75" comment="Kinetic friction coefficient" />
+                </property>
+                <property name="steel">
+                    <Young_Modulus value="210000000000.0" comment="Young Modulus (N/m2)" />
+                    <PoissonRatio value="0.30" comment="Poisson Ratio (-)" />
+                    <Restitution_Coefficient value="0.80" comment="Restitution Coefficient (-)" />
+                    <Kfric value="0.45" comment="Kinetic friction coefficient" />
+                </property>
+            </properties>
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.005" units_comment="metres (m)" />
+            <h value="0.0070710678119" units_comment="metres (m)" />
+            <b value="126128.57143" units_comment="Pascal (Pa)" />
+            <massbound value="0.025" units_comment="kg" />
+            <massfluid value="0.025" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion />
+        <vtkout mkboundfirst="3" mkfluidfirst="1">
+            <vtkfile name="CaseShip__Actual.vtk" mk="3,23-24" mkbound="0,20-21" />
+        </vtkout>
+    </execution>
+</case>

@@ -1,0 +1,145 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase4 v4.0.053 (24-10-2017)" date="07-11-2017 14:19:57">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.0" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="230" fluidcount="9">
+            <mkorientfluid mk="0" orient="Xyz" />
+        </mkconfig>
+        <geometry>
+            <definition dp="0.01">
+                <pointmin x="0" y="0" z="0" />
+                <pointmax x="2.1" y="2.1" z="0.2" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>real | bound</setshapemode>
+                    <setdrawmode mode="solid" />
+                    <move x="0" y="0" z="0.04" />
+                    <setmkbound mk="2" />
+                    <drawbox>
+                        <boxfill>all</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="0.05" y="0.05" z="0.02" />
+                    </drawbox>
+                    <move x="0" y="0" z="-0.02" />
+                    <setmkbound mk="1" />
+                    <drawbox>
+                        <boxfill>all</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="0.5" y="0.5" z="0.02" />
+                    </drawbox>
+                    <move x="0" y="0" z="-0.02" />
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>all</boxfill>
+                        <point x="0" y="0" z="0" />
+                        <size x="2" y="1.6" z="0.02" />
+                    </drawbox>
+                    <shapeout file="" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <motion>
+            <objreal ref="1">
+                <begin mov="1" start="0" />
+                <mvrect id="1" duration="1.5" next="2">
+                    <vel x="1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+                <mvrect id="2" duration="1.5" next="1">
+                    <vel x="-1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+                <begin mov="3" start="0.1" />
+                <mvrect id="3" duration="1.1" next="4">
+                    <vel x="0" y="1" z="0" units_comment="m/s" />
+                </mvrect>
+                <mvrect id="4" duration="1.1" next="3">
+                    <vel x="0" y="-1" z="0" units_comment="m/s" />
+                </mvrect>
+                <objreal ref="2">
+                    <begin mov="1" start="0.2" />
+                    <mvrect id="1" duration="0.45" next="2">
+                        <vel x="1" y="0" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="2" duration="0.45" next="3">
+                        <vel x="0" y="1" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="3" duration="0.45" next="4">
+                        <vel x="-1" y="0" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="4" duration="0.45" next="1">
+                        <vel x="0" y="-1" z="0" units_comment="m/s" />
+                    </mvrect>
+                </objreal>
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <parameters>
+            <parameter key="TimeMax" value="10" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.02" comment="Time out data" units_comment="seconds" />
+        </parameters>
+        <particles np="68299" nb="68299" nbf="65442" mkboundfirst="11" mkfluidfirst="1">
+            <_summary>
+                <fixed count="65442" id="0-65441" mkcount="1" mkvalues="11" />
+                <moving count="2857" id="65442-68298" mkcount="2" mkvalues="12-13" />
+            </_summary>
+            <fixed mkbound="0" mk="11" begin="0" count="65442" />
+            <moving mkbound="1" mk="12" begin="65442" count="2801" refmotion="0" />
+            <moving mkbound="2" mk="13" begin="68243" count="56" refmotion="1" />
+        </particles>
+        <constants>
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.01" units_comment="metres (m)" />
+            <h value="1.7320508076E-002" units_comment="metres (m)" />
+            <b value="0.0000000000E+000" units_comment="Pascal (Pa)" />
+            <massbound value="1.0000000000E-003" units_comment="kg" />
+            <massfluid value="1.0000000000E-003" units_comment="kg" />
+        </constants>
+        <motion>
+            <objreal ref="0">
+                <begin mov="1" start="0" />
+                <begin mov="3" start="0.1" />
+                <mvrect id="1" duration="1.5" next="2">
+                    <vel x="1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+                <mvrect id="2" duration="1.5" next="1">
+                    <vel x="-1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+                <mvrect id="3" duration="1.1" next="4">
+                    <vel x="0" y="1" z="0" units_comment="m/s" />
+                </mvrect>
+                <mvrect id="4" duration="1.1" next="3">
+                    <vel x="0" y="-1" z="0" units_comment="m/s" />
+                </mvrect>
+                <objreal ref="1">
+                    <begin mov="1" start="0.2" />
+                    <mvrect id="1" duration="0.45" next="2">
+                        <vel x="1" y="0" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="2" duration="0.45" next="3">
+                        <vel x="0" y="1" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="3" duration="0.45" next="4">
+                        <vel x="-1" y="0" z="0" units_comment="m/s" />
+                    </mvrect>
+                    <mvrect id="4" duration="0.45" next="1">
+                        <vel x="0" y="-1" z="0" units_comment="m/s" />
+                    </mvrect>
+                </objreal>
+            </objreal>
+        </motion>
+    </execution>
+</case>

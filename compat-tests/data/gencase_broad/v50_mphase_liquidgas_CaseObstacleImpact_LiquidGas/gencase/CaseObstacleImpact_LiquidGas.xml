@@ -1,0 +1,186 @@
+<?xml version="1.0" encoding="UTF-8" standalone="no" ?>
+<case date="24-12-2026 16:35:02" app="GenCase v5.4.354.01 (07-04-2025)">
+    <casedef>
+        <constantsdef>
+            <lattice bound="1" fluid="1" />
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />%Not used for liquid-gas flows. Set in the properties section for each material.
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />%Not used for liquid-gas flows.
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />%Not used for liquid-gas flows. Set in the properties section for each material.
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />%Not used for liquid-gas flows.
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />%Not used for liquid-gas flows.
+            <speedsound value="30" auto="false" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />%Not used for liquid-gas flows. Set in the properties section for each material.
+            <coefh value="0.866" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.1" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="2" fluidcount="2" />
+        <geometry>
+            <definition dp="0.02">
+                <pointmin x="-2" y="-1" z="-1.5" />
+                <pointmax x="2" y="1" z="1.5" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>real | dp | fluid | bound | void</setshapemode>
+                    <setdrawmode mode="full" />
+                    <setmkfluid mk="0" name="Water" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-1.61" y="-0.5" z="-0.5" />
+                        <size x="1.228" y="1.0" z="0.55" />
+                    </drawbox>
+                    <shapeout file="Water" />
+                    <setmkfluid mk="1" name="Air" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-1.61" y="-0.5" z="0.05" />
+                        <size x="3.22" y="1.0" z="0.45" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-0.382" y="-0.5" z="-0.5" />
+                        <size x="1.992" y="1.0" z="0.55" />
+                    </drawbox>
+                    <shapeout file="Air" />
+                    <setdrawmode mode="full" />
+                    <setmkbound mk="0" name="Wall" />
+                    <drawbox>
+                        <boxfill>all</boxfill>
+                        <point x="-1.63" y="-0.53" z="-0.52" />
+                        <size x="3.26" y="1.06" z="1.04" />
+                    </drawbox>
+                    <shapeout file="Wall" />
+                    <setmkvoid />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.7855" y="-0.205" z="-0.52" />
+                        <size x="0.161" y="0.403" z="0.163" />
+                    </drawbox>
+                    <setdrawmode mode="face" />
+                    <setmkbound mk="0" name="Box" />
+                    <drawbox>
+                        <boxfill>top | left | right | front | back</boxfill>
+                        <point x="0.7855" y="-0.205" z="-0.52" />
+                        <size x="0.161" y="0.403" z="0.163" />
+                    </drawbox>
+                    <shapeout file="Box" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <properties>%Material properties for liquid-gas flows are set here.
+            <links>
+                <link mkbound="0" property="water" />
+                <link mkfluid="0" property="water" />
+                <link mkfluid="1" property="air" />
+            </links>
+            <property name="water">
+                <rhop0 value="1000" />
+                <gamma value="7" />
+                <cs0 value="30" />
+                <visco value="0.01" />
+                <phasetype value="0" />
+            </property>
+            <property name="air">
+                <rhop0 value="1.18" />
+                <gamma value="1.4" />
+                <cs0 value="200" />
+                <visco value="0.01" />
+                <phasetype value="1" />
+            </property>
+        </properties>
+    </casedef>
+    <execution>
+        <parameters>
+            <parameter key="PosDouble" value="1" comment="**DEPRECATED** Precision in particle interaction 0:Simple, 1:Double, 2:Uses and saves double (default=0)" />
+            <parameter key="FlowType" value="2" comment="Select Single-phase (1) or multi-phase flow(2)" />
+            <parameter key="StepAlgorithm" value="1" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="MultiphaseCoef" value="1" comment="Colagrossi and Landrini multiphase coefficient. Multiplied by h" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.0" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="1" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DeltaSPH" value="0.1" comment="**DEPRECATED** DeltaSPH value, 0.1 is the typical value, with 0 disabled (default=0)" />
+            <parameter key="Shifting" value="1" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-6" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="2.5" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.5 for 3D (default=0)" />
+            <parameter key="MPCoefficient" value="1" comment="Colagrossi and Landrini multiphase coefficient." />
+            <parameter key="RigidAlgorithm" value="1" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM (default=1)" />
+            <parameter key="#FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="#CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0.0000001" comment="Initial time step (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0.00000001" comment="Minimum time step (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="#DtFixed" value="DtFixed.dat" comment="Dt values are loaded from file (default=disabled)" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="3" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.01" comment="Time out data" units_comment="seconds" />
+            <parameter key="IncZ" value="0" comment="**DEPRECATED** Increase of Z+" units_comment="decimal" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="0" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default" />
+            </simulationdomain>
+        </parameters>
+        <particles np="460472" nb="40622" nbf="40622" mkboundfirst="3" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="-1.62" y="-0.54" z="-0.52" />
+                    <posmax x="1.64" y="0.54" z="0.52" />
+                </positions>
+                <fixed count="40622" id="0-40621" mkcount="1" mkvalues="3" />
+                <fluid count="419850" id="40622-460471" mkcount="2" mkvalues="1-2" />
+            </_summary>
+            <fixed mkbound="0" mk="3" begin="0" count="40622" property="water" />
+            <fluid mkfluid="0" mk="1" begin="40622" count="87108" property="water" />
+            <fluid mkfluid="1" mk="2" begin="127730" count="332742" property="air" />
+            <properties>
+                <links>
+                    <link mk="1,3" property="water" />
+                    <link mk="2" property="air" />
+                </links>
+                <property name="water">
+                    <rhop0 value="1000" />
+                    <gamma value="7" />
+                    <cs0 value="30" />
+                    <visco value="0.01" />
+                    <phasetype value="0" />
+                </property>
+                <property name="air">
+                    <rhop0 value="1.18" />
+                    <gamma value="1.4" />
+                    <cs0 value="200" />
+                    <visco value="0.01" />
+                    <phasetype value="1" />
+                </property>
+            </properties>
+        </particles>
+        <constants>
+            <data2d value="false" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.1" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.02" units_comment="metres (m)" />
+            <h value="0.029999119987" units_comment="metres (m)" />
+            <b value="128571.42857" units_comment="Pascal (Pa)" />
+            <massbound value="0.008" units_comment="kg" />
+            <massfluid value="0.008" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion />
+        <vtkout mkboundfirst="3" mkfluidfirst="1">
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Water_Dp.vtk" mk="1" mkfluid="0" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Water_Actual.vtk" mk="1" mkfluid="0" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Air_Dp.vtk" mk="2" mkfluid="1" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Air_Actual.vtk" mk="2" mkfluid="1" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Wall_Dp.vtk" mk="3" mkbound="0" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Wall_Actual.vtk" mk="3" mkbound="0" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Box_Dp.vtk" mk="3" mkbound="0" />
+            <vtkfile name="CaseObstacleImpact_LiquidGas_Box_Actual.vtk" mk="3" mkbound="0" />
+        </vtkout>
+    </execution>
+</case>

@@ -1,0 +1,146 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:04">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="0.91924" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.1" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.01" units_comment="metres (m)">
+                <pointmin x="-0.1" y="0" z="-0.1" />
+                <pointmax x="1.1" y="0" z="1.3" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setdrawmode mode="full" />
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0" y="-0.2" z="0" />
+                        <size x="1.0" y="0.2" z="0.03" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0" y="-0.20" z="0" />
+                        <size x="0.03" y="0.2" z="1.2" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.97" y="-0.2" z="0" />
+                        <size x="0.03" y="0.2" z="1.2" />
+                    </drawbox>
+                    <setmkfluid mk="0" />
+                    <!----Phase 1----->
+                    <setmkfluid mk="0" />
+                    <fillbox x="0.2" y="0" z="0.2">
+                        <modefill>void</modefill>
+                        <point x="0" y="-1" z="0" />
+                        <size x="0.55" y="2" z="1" />
+                    </fillbox>
+                    <!----Phase 2----->
+                    <setmkfluid mk="1" />
+                    <fillbox x="0.7" y="0" z="0.2">
+                        <modefill>void</modefill>
+                        <point x="0.5" y="-1" z="0" />
+                        <size x="0.5" y="2" z="1" />
+                    </fillbox>
+                </mainlist>
+            </commands>
+        </geometry>
+    </casedef>
+    <execution>
+        <special>
+            <nnphases>%Defines non-newtonian phases parameters
+                <phase mkfluid="0">
+                    <rhop value="1200" comment="Density of the phase" />
+                    <visco value="0.1" comment="Kinematic viscosity (or consistency index) value for phase (m2/s)" />
+                    <tau_yield value="0.004" comment="Specific yield stress of phase (Pa m3/kg)" />
+                    <HBP_m value="10" comment="Use 0 to reduce Newtonian liquid, order of 10 for power law and order of 100 for Bingham (sec) " />
+                    <HBP_n value="1.25" comment="Use 1 to reduce to Newtonian, <1 for shear thinning >1 for shear thickenning " />
+                    <phasetype value="0" comment="Non-Newtonian=0 only option in v5.0" />
+                </phase>
+                <phase mkfluid="1">
+                    <rhop value="1000" comment="Density of the phase" />
+                    <visco value="0.01" comment="Kinematic viscosity (or consistency index) value for phase (m2/s)" />
+                    <tau_yield value="0.0005" comment="Specific yield stress of phase (Pa m3/kg)" />
+                    <HBP_m value="1" comment="Use 0 to reduce Newtonian liquid, order of 10 for power law and order of 100 for Bingham (sec) " />
+                    <HBP_n value="1" comment="Use 1 to reduce to Newtonian, <1 for shear thinning >1 for shear thickenning " />
+                    <phasetype value="0" comment="Non-Newtonian=0 only option in v5.0" />
+                </phase>
+            </nnphases>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="RheologyTreatment" value="2" comment="Reology formulation 1:Single-phase classic, 2: Single and multi-phase" />
+            <parameter key="VelocityGradientType" value="2" comment="Velocity gradient formulation 1:FDA, 2:SPH" />
+            <parameter key="ViscoTreatment" value="3" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS, 3:Constitutive  eq." />
+            <parameter key="Visco" value="0.0001" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="1" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DensityDT" value="3" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="2" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-5" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="1.5" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="1" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="RelaxationDt" value="0.2" comment="Relaxation parameter for the viscous time step restricition(default=0.2)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="5.0" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.05" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="500" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="3000" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default + 50%" />
+            </simulationdomain>
+        </parameters>
+        <particles np="10268" nb="1340" nbf="1340" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="0" y="0" z="0" />
+                    <posmax x="1" y="0" z="1.2" />
+                </positions>
+                <fixed count="1340" id="0-1339" mkcount="1" mkvalues="10" />
+                <fluid count="8928" id="1340-10267" mkcount="2" mkvalues="1-2" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="1340" />
+            <fluid mkfluid="0" mk="1" begin="1340" count="4896" />
+            <fluid mkfluid="1" mk="2" begin="6236" count="4032" />
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.1" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.01" units_comment="metres (m)" />
+            <h value="0.013000016751" units_comment="metres (m)" />
+            <b value="532542.85714" units_comment="Pascal (Pa)" />
+            <massbound value="0.1" units_comment="kg" />
+            <massfluid value="0.1" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion />
+        <vtkout mkboundfirst="10" mkfluidfirst="1" />
+    </execution>
+</case>

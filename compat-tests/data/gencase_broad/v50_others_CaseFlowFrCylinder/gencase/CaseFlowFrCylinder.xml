@@ -1,0 +1,220 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:05">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="0" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Politropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="0" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="15" auto="false" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <hdp value="2" comment="Alternative option to calculate the smoothing length (h=hdp*dp)" />
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.005">
+                <pointmin x="-1.2" y="0" z="-2" />
+                <pointmax x="2.2" y="0" z="2" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <!-- SIMULATION DIMENSIONS AND OTHER CONFIGURATIONS -->
+                    <newvarcte xini="-0.510" xsize="2.520" zsize="2.000" zini="-zsize/2" _rem="Fluid domain" />
+                    <newvarcte xoversize="0.090" zoversize="Dp*6" _rem="Extra size for boundary domain" />
+                    <newvarcte cylx="0" cylz="0" cylradius="0.1" _rem="Cylinder values" />
+                    <newvarcte fluidvel="1.0" _rem="Fluid velocity" />
+                    <exportvar vars="zini,cyl*,fluidvel" />
+                    <!-- CHECKS DEFINITION DOMAIN -->
+                    <abort if="(xini-xoversize)<=PosMin_x" text="Domain dimension is invalid in the X- direction." />
+                    <abort if="(xini+xsize+xoversize)>=PosMax_x" text="Domain dimension is invalid in the X+ direction." />
+                    <abort if="zini<=PosMin_z" text="Domain dimension is invalid in the Z- direction." />
+                    <abort if="-zini>=PosMax_z" text="Domain dimension is invalid in the Z+ direction." />
+                    <!-- BASIC CONFIGURATION -->
+                    <setshapemode>actual | bound</setshapemode>
+                    <setdrawmode mode="full" />
+                    <!-- FLUID DOMAIN -->
+                    <setmkfluid mk="0" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="#xini" y="-0.1" z="#zini" />
+                        <size x="#xsize" y="0.2" z="#zsize" />
+                    </drawbox>
+                    <!-- OPEN BOUNDARIES -->
+                    <setmkfluid mk="1" />
+                    <drawbox>
+                        <boxfill>left</boxfill>
+                        <point x="#xini" y="-0.1" z="#zini" />
+                        <size x="#xsize" y="0.2" z="#zsize" />
+                    </drawbox>
+                    <setmkfluid mk="2" />
+                    <drawbox>
+                        <boxfill>right</boxfill>
+                        <point x="#xini" y="-0.1" z="#zini" />
+                        <size x="#xsize" y="0.2" z="#zsize" />
+                    </drawbox>
+                    <!-- CYLINDER -->
+                    <setmkbound mk="0" />
+                    <setfrdrawmode auto="true" />
+                    <drawcylinder radius="#cylradius-Dp/2">
+                        <point x="#cylx" y="0" z="#cylz" />
+                        <point x="#cylx" y="0.1" z="#cylz" />
+                    </drawcylinder>
+                    <setfrdrawmode auto="false" />
+                    <!-- SOLID BOUNDARY -->
+                    <setmkbound mk="1" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="#xini-xoversize" y="-0.1" z="#zini-zoversize" />
+                        <size x="#xsize+xoversize*2" y="0.2" z="#zoversize" />
+                    </drawbox>
+                    <setmkbound mk="2" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="#xini-xoversize" y="-0.1" z="#-zini" />
+                        <size x="#xsize+xoversize*2" y="0.2" z="#zoversize" />
+                    </drawbox>
+                    <!-- END -->
+                    <shapeout file="" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <initials>
+            <velocity mkfluid="0" x="#fluidvel" y="0" z="0" units_comment="m/s" />
+        </initials>
+        <motion>
+            <objreal ref="1">
+                <begin mov="1" start="0" finish="100" />
+                <mvrect id="1" duration="100">
+                    <vel x="#fluidvel" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+            </objreal>
+            <objreal ref="2">
+                <begin mov="1" start="0" finish="100" />
+                <mvrect id="1" duration="100">
+                    <vel x="#fluidvel" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <inout>
+                <memoryresize size0="2" size="4" comment="Initial memory resize (size0) and the following memory resizes according to initial inlet/outlet particles (default=2 and 4)" />
+                <determlimit value="1e+3" comment="Use 1e-3 for first_order or 1e+3 for zeroth_order (default=1e+3)" />
+                <!-- INFLOW BUFFER -->
+                <inoutzone>
+                    <refilling value="1" comment="Refilling mode. 0:Simple full, 1:Simple below zsurf, 2:Advanced for reverse flows (very slow) (default=1)" />
+                    <inputtreatment value="2" comment="Treatment of fluid entering the zone. 0:No changes, 1:Convert fluid (necessary for outlet), 2:Remove fluid (recommended for inlet)" />
+                    <layers value="4" comment="Number of inlet/outlet particle layers" />
+                    <zone2d comment="Input zone for 2D simulations">
+                        <particles mkfluid="1" direction="right" />
+                    </zone2d>
+                    <imposevelocity mode="0" comment="Imposed velocity 0:fixed value, 1:variable value, 2:Extrapolated value (default=0)">
+                        <velocity v="1" comment="Uniform velocity" units_comment="m/s" />
+                    </imposevelocity>
+                    <imposerhop mode="2" comment="Outlet rhop 0:Imposed fixed value, 1:Hydrostatic, 2:Extrapolated from ghost nodes (default=0)" />
+                </inoutzone>
+                <!-- OUTFLOW BUFFER -->
+                <inoutzone>
+                    <refilling value="1" comment="Refilling mode. 0:Simple full, 1:Simple below zsurf, 2:Advanced for reverse flows (very slow) (default=1)" />
+                    <inputtreatment value="1" comment="Treatment of fluid entering the zone. 0:No changes, 1:Convert fluid (necessary for outlet), 2:Remove fluid (recommended for inlet)" />
+                    <layers value="4" comment="Number of inlet/outlet particle layers" />
+                    <zone2d comment="Input zone for 2-D simulations">
+                        <particles mkfluid="2" direction="left" />
+                    </zone2d>
+                    <imposevelocity mode="2" comment="Imposed velocity 0:fixed value, 1:variable value, 2:Extrapolated value (default=0)" />
+                    <imposerhop mode="2" comment="Outlet rhop 0:Imposed fixed value, 1:Hydrostatic, 2:Extrapolated from ghost nodes (default=0)" />
+                </inoutzone>
+                <!-- END BUFFERS -->
+            </inout>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="0" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="2" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.001" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="1" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DensityDT" value="1" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="3" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-20" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="0" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="1" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="10" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.02" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <parameter key="XPeriodicIncZ" value="0" comment="Increase of Z with periodic BC" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default" />
+            </simulationdomain>
+        </parameters>
+        <particles np="209063" nb="8873" nbf="1299" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="-0.6" y="0" z="-1.03" />
+                    <posmax x="2.1" y="0" z="1.03" />
+                </positions>
+                <fixed count="1299" id="0-1298" mkcount="1" mkvalues="10" />
+                <moving count="7574" id="1299-8872" mkcount="2" mkvalues="11-12" />
+                <fluid count="200190" id="8873-209062" mkcount="3" mkvalues="1-3" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="1299" />
+            <moving mkbound="1" mk="11" begin="1299" count="3787" refmotion="0" />
+            <moving mkbound="2" mk="12" begin="5086" count="3787" refmotion="1" />
+            <fluid mkfluid="0" mk="1" begin="8873" count="199392" />
+            <fluid mkfluid="1" mk="2" begin="208265" count="399" />
+            <fluid mkfluid="2" mk="3" begin="208664" count="399" />
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="0" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.005" units_comment="metres (m)" />
+            <h value="0.01" units_comment="metres (m)" />
+            <b value="32142.857143" units_comment="Pascal (Pa)" />
+            <massbound value="0.025" units_comment="kg" />
+            <massfluid value="0.025" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="cylradius" value="0.1" />
+            <varnum name="cylx" value="0" />
+            <varnum name="cylz" value="0" />
+            <varnum name="fluidvel" value="1" />
+            <varnum name="zini" value="-1" />
+        </uservars>
+        <motion>
+            <objreal ref="0">
+                <begin mov="1" start="0" finish="100" />
+                <mvrect id="1" duration="100">
+                    <vel x="1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+            </objreal>
+            <objreal ref="1">
+                <begin mov="1" start="0" finish="100" />
+                <mvrect id="1" duration="100">
+                    <vel x="1" y="0" z="0" units_comment="m/s" />
+                </mvrect>
+            </objreal>
+        </motion>
+        <vtkout mkboundfirst="10" mkfluidfirst="1">
+            <vtkfile name="CaseFlowFrCylinder__Actual.vtk" mk="10-12" mkbound="0-2" />
+        </vtkout>
+    </execution>
+</case>

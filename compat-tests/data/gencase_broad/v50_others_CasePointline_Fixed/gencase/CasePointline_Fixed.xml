@@ -1,0 +1,173 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:06">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0.8" auto="false" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.3" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.05" comment="Initial inter-particle distance" units_comment="metres (m)">
+                <pointmin x="-2" y="-1" z="-1" />
+                <pointmax x="21" y="1" z="8" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>actual | bound</setshapemode>
+                    <setdrawmode mode="full" />
+                    <!-- Domain -->
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>right</boxfill>
+                        <point x="17" y="-2" z="0" />
+                        <size x="3" y="4" z="4" />
+                    </drawbox>
+                    <!-- Rope -->
+                    <setmkbound mk="1" />
+                    <drawline>
+                        <point x="0" y="0" z="5" />
+                        <point x="20" y="0" z="2" />
+                    </drawline>
+                    <!-- Body -->
+                    <setmkbound mk="2" />
+                    <rotateline ang="81.47">
+                        <point x="0" y="0" z="5" />
+                        <point x="0" y="1" z="5" />
+                    </rotateline>
+                    <drawbox>
+                        <boxfill>all</boxfill>
+                        <point x="0" y="0" z="4.8" />
+                        <size x="2" y="0.3" z="0.4" />
+                    </drawbox>
+                    <shapeout file="" reset="true" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <floatings>
+            <floating mkbound="2" rhopbody="1.0" property="soft-wood" />
+        </floatings>
+        <properties>
+            <propertyfile file="Floating_Materials.xml" path="materials" />
+            <links>
+                <link mkbound="0" property="steel" comment="Property for the fixed bound" />
+            </links>
+        </properties>
+    </casedef>
+    <execution>
+        <special>
+            <chrono>
+                <savedata value="-1" comment="Saves CSV with data exchange for each time interval (0=all steps)" />
+                <schemescale value="1" comment="Scale used to create the initial scheme of Chrono objects (default=1)" />
+                <collision>
+                    <distancedp value="0.5" comment="Allowed collision overlap according Dp (default=0.5)" />
+                </collision>
+                <bodyfixed id="domain" mkbound="0" modelfile="AutoActual" modelnormal="invert" />
+                <bodyfloating id="body" mkbound="2" modelfile="AutoActual" />
+                <!-- Rope -->
+                <link_pointline idbody1="body">
+                    <slidingvector x="20" y="0" z="-3" comment="Sliding vector direction" />
+                    <rotpoint x="0" y="0" z="5" comment="Sliding point in the body" />
+                    <rotvector x="20" y="0" z="-3" comment="Vector direction for rotation, use (0,0,0) for spheric joint (default=(0,0,0))" />
+                    <rotvector2 x="0" y="1" z="0" comment="Second vector to avoid rotation (default=(0,0,0))" />
+                    <stiffness value="0" comment="Torsional stiffness [Nm/rad]" />
+                    <damping value="0" comment="Torsional damping [Nms/rad]" />
+                </link_pointline>
+            </chrono>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.01" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="0" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DensityDT" value="0" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="0" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-2" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="0" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="3" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="6" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.02" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="-1" y="-2.5" z="-1" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="23" y="2.5" z="8" />
+            </simulationdomain>
+        </parameters>
+        <particles np="5069" nb="5069" nbf="3733" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="-0.2" y="-1" z="0" />
+                    <posmax x="20" y="0.95" z="7" />
+                </positions>
+                <fixed count="3733" id="0-3732" mkcount="2" mkvalues="10-11" />
+                <floating count="1336" id="3733-5068" mkcount="1" mkvalues="12" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="3239" property="steel" />
+            <fixed mkbound="1" mk="11" begin="3239" count="494" />
+            <floating mkbound="2" mk="12" begin="3733" count="1336" property="soft-wood">
+                <massbody value="0.167" units_comment="kg" />
+                <masspart value="0.125" units_comment="kg" />
+                <center x="0.154079" y="0.15" z="5.98129" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.066489" v12="-3.46945e-20" v13="-0.00893744" />
+                    <values v21="-3.46945e-20" v22="0.0696722" v23="5.82867e-19" />
+                    <values v31="-0.00893744" v32="5.82867e-19" v33="0.00820441" />
+                </inertia>
+            </floating>
+            <properties>
+                <links>
+                    <link mk="10" property="steel" />
+                    <link mk="12" property="soft-wood" />
+                </links>
+                <property name="soft-wood">
+                    <Young_Modulus value="70000000.0" comment="Young Modulus (N/m2)" />
+                    <PoissonRatio value="0.10" comment="Poisson Ratio (-)" />
+                    <Restitution_Coefficient value="0.50" comment="Restitution Coefficient (-)" />
+                    <Kfric value="0.75" comment="Kinetic friction coefficient" />
+                </property>
+                <property name="steel">
+                    <Young_Modulus value="210000000000.0" comment="Young Modulus (N/m2)" />
+                    <PoissonRatio value="0.30" comment="Poisson Ratio (-)" />
+                    <Restitution_Coefficient value="0.80" comment="Restitution Coefficient (-)" />
+                    <Kfric value="0.45" comment="Kinetic friction coefficient" />
+                </property>
+            </properties>
+        </particles>
+        <constants>
+            <data2d value="false" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.05" units_comment="metres (m)" />
+            <h value="0.11258330249" units_comment="metres (m)" />
+            <b value="448457.14286" units_comment="Pascal (Pa)" />
+            <massbound value="0.125" units_comment="kg" />
+            <massfluid value="0.125" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion />
+        <vtkout mkboundfirst="10" mkfluidfirst="1">
+            <vtkfile name="CasePointline_Fixed__Actual.vtk" mk="10-12" mkbound="0-2" />
+        </vtkout>
+    </execution>
+</case>

@@ -1,0 +1,156 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case>
+    <casedef>
+        <constantsdef>            			
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <rhopgradient value="3" comment="Initial density gradient 1:Rhop0, 2:Water column, 3:Max. water height (default=2)" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.2" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />			
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />	
+        </constantsdef>	
+        <mkconfig boundcount="230" fluidcount="9">
+            <mkorientfluid mk="0" orient="Xyz" />
+        </mkconfig>
+        <geometry>
+            <definition dp="0.01">
+                <pointmin x="-0.2" y="0" z="-0.05" />
+                <pointmax x="12" y="0" z="1" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>real | dp | bound</setshapemode>
+					<setdrawmode mode="full" />					
+                    <setmkbound mk="10" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                    <point x="-0.05" y="-0.5" z="0" />
+                    <size x="0.05" y="1.0" z="0.6" />
+                    </drawbox>					
+                    <setmkbound mk="0" />
+                    <drawprism mask="1 | 2 | 6 | 7">
+                        <point x="9.2" y="-0.5" z="0.6" />
+                        <point x="2.5" y="-0.5" z="0" />
+                        <point x="0" y="-0.5" z="0" />
+                        <point x="-0.2" y="-0.5" z="0" />
+                        <point x="9.2" y="0.5" z="0.6" />
+                        <point x="2.5" y="0.5" z="0" />
+                        <point x="0" y="0.5" z="0" />
+                        <point x="-0.2" y="0.5" z="0" />
+                    </drawprism>				
+					<setdrawmode mode="full" />				
+                    <setmkbound mk="50" />
+					<drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="1.85" y="-0.5" z="0.32" />
+                        <size x="0.3" y="1.0" z="0.16" />
+                    </drawbox>					
+					<setmkfluid mk="0" />
+                    <fillbox x="2" y="0" z="0.1">
+                        <modefill>void</modefill>
+                        <point x="-0.5" y="-0.5" z="0" />
+                        <size x="11" y="1.0" z="0.4" />
+                    </fillbox>
+                    <shapeout file="" reset="true" />					
+                </mainlist>
+            </commands>
+        </geometry>
+		<floatings>
+            <floating mkbound="50" rhopbody="500.0">
+                <translationDOF x="0" y="0" z="1" comment="Use 0 to restrict Degrees Of Freedon for translation (default=(1,1,1))" />
+                <rotationDOF x="0" y="0" z="0" comment="Use 0 to restrict Degrees Of Freedon for rotation (default=(1,1,1))" />
+            </floating>
+        </floatings>
+        <motion>
+            <objreal ref="10">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <wavepaddles>
+				<piston>
+                    <mkbound value="10" comment="Mk-Bound of selected particles" />
+                    <waveorder value="2" comment="Order wave generation 1:1st order, 2:2nd order (def=1)" />
+                    <start value="0" comment="Start time (def=0)" />
+                    <duration value="0" comment="Movement duration, Zero is the end of simulation (def=0)" />
+                    <depth value="0.40" comment="Fluid depth (def=0)" />
+                    <pistondir x="1" y="0" z="0" comment="Movement direction (def=(1,0,0))" />
+                    <waveheight value="0.1" comment="Wave height" />
+                    <waveperiod value="1.2" comment="Wave period" />
+                    <phase value="0" comment="Initial wave phase in function of PI (def=0)" />
+                    <ramp value="1" comment="Periods of ramp (def=0)" />
+                    <savemotion periods="10" periodsteps="24" xpos="2" zpos="-0.15" comment="Saves motion data. xpos and zpos are optional. zpos=-depth of the measuring point" />
+                    <awas_zsurf>
+                        <startawas value="2.0" comment="Time to start AWAS correction (default=start+ramp*waveperiod)" />
+                        <swl value="0.4" comment="Still water level (free-surface water)" />
+                        <elevation value="2" comment="Order wave to calculate elevation 1:1st order, 2:2nd order (default=2)" />
+                        <gaugex valueh="4.0" comment="Position in X from piston to measure free-surface water (default=5*Dp)" />
+                        <gaugey value="0.0" comment="Position in Y to measure free-surface water" />
+                        <gaugezmin value="0.2" comment="Minimum position in Z to measure free-surface water, it must be in water (default=domain limits)" />
+                        <gaugezmax value="0.6" comment="Maximum position in Z to measure free-surface water (default=domain limits)" />
+                        <gaugedp value="0.25" comment="Resolution to measure free-surface water, it uses Dp*gaugedp (default=0.1)" />
+                        <_coefmasslimit value="0.4" comment="Coefficient to calculate mass of free-surface (default=0.5 on 3D and 0.4 on 2D)" />
+                        <savedata value="1" comment="Saves CSV with information 1:by part, 2:more information, 3:by step (default=0)" />
+                        <limitace value="2.0" comment="Factor to limit maximum value of acceleration, with 0 disabled (default=2)" />
+                        <_correction coefstroke="1.8" coefperiod="1.0" powerfunc="3.0" comment="Drift correction configuration (default=no applied)" />
+                    </awas_zsurf>
+                </piston>
+            </wavepaddles>
+			<chrono>
+                <savedata value="0.05" comment="Saves CSV with data exchange for each time interval (0=all steps)" />
+                <schemescale value="1" comment="Scale used to create the initial scheme of Chrono objects (default=1)" />
+				<bodyfixed id="Bottom" mkbound="0" />				
+                <bodyfloating id="Floater" mkbound="50" />
+                <link_coulombdamping  idbody1="Bottom" idbody2="Floater">
+                    <point_fb1 x="2.0" y="0.0" z="0.0" comment="Point in body 1" />
+                    <point_fb2 x="2.0" y="0.0" z="0.325" comment="Point in body 2" />
+					<rest_length value="0.325" comment="Spring equilibrium length [m]" />
+                    <damping value="10.0" comment="Coulomb force [N]" />
+                    <savevtk>
+                        <nside value="16" comment="number of sections for each revolution. 0=not saved, 1=line (default=16)" />
+                        <radius value="5.0" comment="spring radius (default=3)" />
+                        <length value="3.0" comment="length for each revolution (default=1)" />
+                    </savevtk>
+                </link_coulombdamping>				
+            </chrono>			
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />		
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.01" comment="Viscosity value" /> % Note alpha can depend on the resolution. A value of 0.01 is recommended for near irrotational flows.
+            <parameter key="ViscoBoundFactor" value="0" comment="Multiply viscosity value with boundary (default=1)" />
+			<parameter key="DensityDT" value="2" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+			<parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="0" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-2" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="0" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="3" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="10" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.05" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="%/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimun and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default + 100%" />
+            </simulationdomain>
+        </parameters>	
+    </execution>
+</case>

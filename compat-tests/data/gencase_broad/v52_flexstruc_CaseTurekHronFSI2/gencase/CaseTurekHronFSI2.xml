@@ -1,0 +1,193 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:18">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="0" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <hswl value="0.0" auto="false" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="5" auto="false" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="10" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.0" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.1" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="240" fluidcount="9" />
+        <geometry>
+            <definition dp="0.0025" units_comment="metres (m)">
+                <pointmin x="-0.1" y="0.0" z="-0.1" />
+                <pointmax x="2.6" y="0.0" z="0.51" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setdrawmode mode="full" />
+                    <setmkfluid mk="0" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.0" y="-0.01" z="0.0" />
+                        <size x="2.5" y="0.02" z="0.41" />
+                    </drawbox>
+                    <setmkfluid mk="1" />
+                    <drawbox>
+                        <boxfill>left</boxfill>
+                        <point x="0.0" y="-0.01" z="0.0" />
+                        <size x="2.5" y="0.02" z="0.41" />
+                    </drawbox>
+                    <setmkfluid mk="2" />
+                    <drawbox>
+                        <boxfill>right</boxfill>
+                        <point x="0.0" y="-0.01" z="0.0" />
+                        <size x="2.5" y="0.02" z="0.41" />
+                    </drawbox>
+                    <setmkbound mk="0" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-0.015" y="-0.01" z="-0.01" />
+                        <size x="2.53" y="0.02" z="0.01" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-0.015" y="-0.01" z="0.41" />
+                        <size x="2.53" y="0.02" z="0.01" />
+                    </drawbox>
+                    <setmkbound mk="1" />
+                    <drawsphere radius="0.05">
+                        <point x="0.2" y="0.0" z="0.2" />
+                    </drawsphere>
+                    <setmkbound mk="2" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.2" y="-0.01" z="0.19" />
+                        <size x="0.4" y="0.02" z="0.02" />
+                    </drawbox>
+                </mainlist>
+            </commands>
+        </geometry>
+        <motion>
+            <objreal ref="2">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <savedt />
+            <inout>
+                <memoryresize size0="2" size="4" comment="Initial memory resize (size0) and the following memory resizes according to initial inlet/outlet particles (default=2 and 4)" />
+                <determlimit value="1e-3" comment="Use 1e-3 for first_order or 1e+3 for zeroth_order (default=1e+3)" />
+                <extrapolatemode value="3" comment="Calculation mode for rhop and velocity extrapolation from ghost nodes 1:fast-single, 2:single, 3:double (default=1)" />
+                <inoutzone>
+                    <refilling value="0" comment="Refilling mode. 0:Simple full, 1:Simple below zsurf, 2:Advanced for reverse flows (very slow) (default=1)" />
+                    <inputtreatment value="2" comment="Treatment of fluid entering the zone. 0:No changes, 1:Convert fluid (necessary for outlet), 2:Remove fluid (recommended for inlet)" />
+                    <layers value="5" comment="Number of inlet/outlet particle layers" />
+                    <zone2d comment="Input zone for 2-D simulations">
+                        <particles mkfluid="1" direction="right" />
+                    </zone2d>
+                    <imposevelocity mode="1" comment="Imposed velocity 0:fixed value, 1:variable value, 2:Extrapolated value (default=0)">
+                        <velocitytimes3 comment="Parabolic inlet velocity in time">
+                            <timevalue time="0.0" v="0" v2="0.000000000000000" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="0.2" v="0" v2="0.036707612778635" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="0.4" v="0" v2="0.143237254218789" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="0.6" v="0" v2="0.309161060780645" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="0.8" v="0" v2="0.518237254218789" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="1.0" v="0" v2="0.750000000000000" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="1.2" v="0" v2="0.981762745781211" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="1.4" v="0" v2="1.190838939219355" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="1.6" v="0" v2="1.356762745781211" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="1.8" v="0" v2="1.463292387221365" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                            <timevalue time="2.0" v="0" v2="1.500000000000000" v3="0.0" z="0.0" z2="0.205" z3="0.41" />
+                        </velocitytimes3>
+                    </imposevelocity>
+                    <imposerhop mode="2" comment="Outlet rhop 0:Imposed fixed value, 1:Hydrostatic, 2:Extrapolated from ghost nodes (default=0)" />
+                    <imposezsurf mode="0" comment="Inlet Z-surface 0:Imposed fixed value, 1:Imposed variable value, 2:Calculated from fluid domain (default=0)">
+                        <zsurf value="0.41" comment="Characteristic inlet Z-surface (used for Hydrostatic option)" units_comment="m" />
+                        <remove value="false" comment="Removes particles above the Zsurf limit (default=false)" />
+                    </imposezsurf>
+                </inoutzone>
+                <inoutzone>
+                    <refilling value="2" comment="Refilling mode. 0:Simple full, 1:Simple below zsurf, 2:Advanced for reverse flows (very slow) (default=1)" />
+                    <inputtreatment value="1" comment="Treatment of fluid entering the zone. 0:No changes, 1:Convert fluid (necessary for outlet), 2:Remove fluid (recommended for inlet)" />
+                    <layers value="5" comment="Number of inlet/outlet particle layers" />
+                    <zone2d comment="Input zone for 2-D simulations">
+                        <particles mkfluid="2" direction="left" />
+                    </zone2d>
+                    <imposevelocity mode="2" comment="Imposed velocity 0:fixed value, 1:variable value, 2:Extrapolated value (default=0)" />
+                    <imposerhop mode="0" comment="Outlet rhop 0:Imposed fixed value, 1:Hydrostatic, 2:Extrapolated from ghost nodes (default=0)" />
+                    <imposezsurf mode="0" comment="Inlet Z-surface 0:Imposed fixed value, 1:Imposed variable value, 2:Calculated from fluid domain (default=0)">
+                        <zsurf value="0.41" comment="Characteristic inlet Z-surface (used for Hydrostatic option)" units_comment="m" />
+                        <remove value="false" comment="Removes particles above the Zsurf limit (default=false)" />
+                    </imposezsurf>
+                </inoutzone>
+            </inout>
+            <flexstrucs>
+                <flexstrucbody mkbound="2" mkclamp="1">
+                    <density value="10000.0" comment="Mass density" units_comment="kg/m^3" />
+                    <youngmod value="1.4e6" comment="Young&apos;s Modulus" units_comment="Pa" />
+                    <poissratio value="0.4" comment="Poisson ratio" />
+                    <constitmodel value="1" comment="Constitutive model 1:Plane Strain (2D), 2:Plane Stress (2D), 3:St. Venant Kirchhoff (3D)" />
+                    <hgfactor value="0.1" comment="Hourglass correction factor: keep as low as possible (default=0)" />
+                </flexstrucbody>
+            </flexstrucs>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="1" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="2" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.001" comment="Viscosity value" />
+            <parameter key="DensityDT" value="3" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="3" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-20" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="CoefDtMin" value="0.001" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtAllParticles" value="1" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="15.0" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.05" comment="Time out data" units_comment="seconds" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default" />
+            </simulationdomain>
+        </parameters>
+        <particles np="173293" nb="12719" nbf="11270" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="-0.015" y="0" z="-0.01" />
+                    <posmax x="2.515" y="0" z="0.42" />
+                </positions>
+                <fixed count="11270" id="0-11269" mkcount="2" mkvalues="10-11" />
+                <moving count="1449" id="11270-12718" mkcount="1" mkvalues="12" />
+                <fluid count="160574" id="12719-173292" mkcount="3" mkvalues="1-3" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="10130" />
+            <fixed mkbound="1" mk="11" begin="10130" count="1140" />
+            <moving mkbound="2" mk="12" begin="11270" count="1449" refmotion="0" />
+            <fluid mkfluid="0" mk="1" begin="12719" count="160248" />
+            <fluid mkfluid="1" mk="2" begin="172967" count="163" />
+            <fluid mkfluid="2" mk="3" begin="173130" count="163" />
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="0" units_comment="m/s^2" />
+            <cflnumber value="0.1" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.0025" units_comment="metres (m)" />
+            <h value="0.0035355339059" units_comment="metres (m)" />
+            <b value="357142.85714" units_comment="Pascal (Pa)" />
+            <massbound value="0.00625" units_comment="kg" />
+            <massfluid value="0.00625" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion>
+            <objreal ref="0">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+        <vtkout mkboundfirst="10" mkfluidfirst="1" />
+    </execution>
+</case>

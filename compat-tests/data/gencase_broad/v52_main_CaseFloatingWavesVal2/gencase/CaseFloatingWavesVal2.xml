@@ -1,0 +1,167 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:24">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" />
+            <rhop0 value="1000" comment="Reference density of the fluid" />
+            <rhopgradient value="3" comment="Initial density gradient 1:Rhop0, 2:Water column, 3:Max. water height (default=2)" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.2" comment="Coefficient to calculate the smoothing length (H=coefficient*sqrt(3*dp^2) in 3D)" />
+            <gamma value="7" comment="Politropic constant for water used in the state equation" />
+            <cflnumber value="0.2" comment="Coefficient to multiply Dt" />
+        </constantsdef>
+        <mkconfig boundcount="230" fluidcount="9">
+            <mkorientfluid mk="0" orient="Xyz" />
+        </mkconfig>
+        <geometry>
+            <definition dp="0.005">
+                <pointref x="0" y="0" z="0" />
+                <pointmin x="-1" y="0" z="-0.1" />
+                <pointmax x="12" y="0" z="0.75" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>real | bound</setshapemode>
+                    <setdrawmode mode="full" />
+                    <setmkbound mk="10" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0.2" y="-1" z="0" />
+                        <size x="0.005" y="2" z="1.8" />
+                    </drawbox>
+                    <setmkbound mk="0" />
+                    <drawprism mask="1|2|3|6">
+                        <point x="0.0" y="-1" z="1.8" />
+                        <point x="0.0" y="-1" z="0.0" />
+                        <point x="5.0" y="-1" z="0" />
+                        <point x="12.0" y="-1" z="1.8" />
+                        <point x="0.0" y="1" z="1.8" />
+                        <point x="0.0" y="1" z="0.0" />
+                        <point x="5.0" y="1" z="0" />
+                        <point x="12.0" y="1" z="1.8" />
+                    </drawprism>
+                    <setmkbound mk="50" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="1.85" y="-1" z="0.3" />
+                        <size x="0.3" y="2" z="0.2" />
+                    </drawbox>
+                    <setmkfluid mk="0" />
+                    <fillbox x="1" y="0" z="0.1">
+                        <modefill>void</modefill>
+                        <point x="-0.2" y="-1" z="-0.05" />
+                        <size x="13.2" y="2" z="0.451" />
+                    </fillbox>
+                    <shapeout file="" reset="true" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <floatings>
+            <floating mkbound="50" relativeweight="0.5" />
+        </floatings>
+        <motion>
+            <objreal ref="10">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <wavepaddles>
+                <piston>
+                    <mkbound value="10" comment="Mk-Bound of selected particles" />
+                    <waveorder value="2" comment="Order wave generation 1:1st order, 2:2nd order (def=1)" />
+                    <start value="0" comment="Start time (def=0)" />
+                    <duration value="0.0" comment="Movement duration, Zero is the end of simulation (def=0)" />
+                    <depth value="0.4" comment="Fluid depth (def=0)" />
+                    <_fixeddepth value="0" comment="Fluid depth without paddle (def=0)" />
+                    <pistondir x="1" y="0" z="0" comment="Movement direction (def=(1,0,0))" />
+                    <waveheight value="0.10" comment="Wave height" />
+                    <waveperiod value="1.2" comment="Wave period" />
+                    <phase value="0" comment="Initial wave phase in function of PI (def=0)" />
+                    <ramp value="0" comment="Periods of ramp (def=0)" />
+                    <savemotion periods="24" periodsteps="20" xpos="4.6" zpos="-0.15" comment="Saves motion data. xpos and zpos are optional. zpos=-depth of the measuring point" />
+                </piston>
+            </wavepaddles>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (def=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Eulerian equations (def=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (def=1)" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity Formulation 1:Artificial, 2:Laminar+SPS (def=1)" />
+            <parameter key="Visco" value="0.01" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="0" comment="Multiply viscosity value with boundary" />
+            <parameter key="DensityDT" value="2" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtemin*h/speedsound (def=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+            <parameter key="TimeMax" value="13.5" comment="Time of simulation" />
+            <parameter key="TimeOut" value="0.05" comment="Time between output files" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** Allowed percentage of fluid particles out the domain (def=1)" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (def=700)" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (def=1300)" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default" />
+            </simulationdomain>
+        </parameters>
+        <particles np="91115" nb="4513" nbf="1714" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="0" y="0" z="0" />
+                    <posmax x="7.905" y="0" z="0.745" />
+                </positions>
+                <fixed count="1714" id="0-1713" mkcount="1" mkvalues="10" />
+                <moving count="298" id="1714-2011" mkcount="1" mkvalues="20" />
+                <floating count="2501" id="2012-4512" mkcount="1" mkvalues="60" />
+                <fluid count="86602" id="4513-91114" mkcount="1" mkvalues="1" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="1714" />
+            <moving mkbound="10" mk="20" begin="1714" count="298" refmotion="0" />
+            <floating mkbound="50" mk="60" begin="2012" count="2501">
+                <massbody value="31.2625" units_comment="kg" />
+                <masspart value="0.025" units_comment="kg" />
+                <center x="2" y="0" z="0.4" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.109419" v12="0" v13="-3.46945e-19" />
+                    <values v21="0" v22="0.351703" v23="0" />
+                    <values v31="-3.46945e-19" v32="0" v33="0.242284" />
+                </inertia>
+            </floating>
+            <fluid mkfluid="0" mk="1" begin="4513" count="86602" />
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.005" units_comment="metres (m)" />
+            <h value="0.0084852813742" units_comment="metres (m)" />
+            <b value="218622.85714" units_comment="Pascal (Pa)" />
+            <massbound value="0.025" units_comment="kg" />
+            <massfluid value="0.025" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion>
+            <objreal ref="0">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+        <vtkout mkboundfirst="10" mkfluidfirst="1">
+            <vtkfile name="CaseFloatingWavesVal2__Actual.vtk" mk="10,20,60" mkbound="0,10,50" />
+        </vtkout>
+    </execution>
+</case>

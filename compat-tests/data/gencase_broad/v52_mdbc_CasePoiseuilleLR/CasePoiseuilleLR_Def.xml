@@ -1,0 +1,104 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<case>
+	<casedef>
+		<constantsdef>
+			<gravity x="0.8" y="0" z="0" units_comment="m/s^2" comment="Gravitational acceleration" />
+			<rhop0 value="1000" units_comment="kg/m^3" comment="Reference density of the fluid" />
+            <rhopgradient value="1" comment="Initial density gradient 1:Rhop0, 2:Water column, 3:Max. water height (default=2)" />
+			<hswl value="0" auto="false" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+			<gamma value="7" comment="Polytropic constant for water used in the state equation" />
+			<speedsystem value="1.0" auto="false" comment="Maximum system speed (by default the dam-break propagation is used)" />
+			<coefsound value="10" comment="Coefficient to multiply speedsystem" />
+			<speedsound value="0" auto="false" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+			<b value="1.1200e+05" auto="false" />
+			<!--<coefh value="0.9192388155" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />-->
+			<hdp value0="2" value="1.25" comment="Alternative option to calculate the smoothing length (h=hdp*dp)" />
+			<cflnumber value="0.1" comment="Coefficient to multiply dt" />
+		</constantsdef>
+		<mkconfig boundcount="240" fluidcount="9" />
+		<geometry>
+			<definition dp="0.04" unit_comment="metres (m)">
+				<pointmin x="-0" y="0.0" z="-1" />
+				<pointmax x="10" y="0.0" z="2"/>
+			</definition>
+			<commands>
+				<mainlist>
+					<!-- Creating the real particles for simulation -->
+					<setshapemode>real | bound</setshapemode>
+					<setdrawmode mode="full" />
+					<!-- Fluid  -->
+					<setmkfluid mk="0" />
+					<drawbox>
+						<boxfill>solid</boxfill>
+						<point x="0.0" y="0.0" z="-0.48"/>
+						<size x="4" y="0.0" z="0.96" />
+					</drawbox>					
+					<!-- Boundary -->
+					<setmkbound mk="0" />
+					<drawbox>
+						<boxfill>solid</boxfill>
+						<point x="0.0" y="0.0" z="0.52"/>
+						<size x="4" y="0.0" z="0.16" />
+					</drawbox>
+					<setmkbound mk="1" />
+					<drawbox>
+						<boxfill>solid</boxfill>
+						<point x="0.0" y="0.0" z="-0.52"/>
+						<size x="4" y="0.0" z="-0.16" />
+					</drawbox>
+					<shapeout file=""/>
+				</mainlist>
+			</commands>
+		</geometry>
+	</casedef>
+	<execution>
+		<special>
+			<initialize>
+				<boundnormal_plane mkbound="0">
+					<point auto="true" comment="Point is calculated automatically accoding to normal configuration." />
+					<normal x="0" y="0" z="-1" />
+					<maxdisth v="2" comment="Maximum distance to boundary limit. It uses H*maxdisth (default=2)" />		
+				</boundnormal_plane>
+				<boundnormal_plane mkbound="1">
+					<point auto="true" comment="Point is calculated automatically accoding to normal configuration." />
+					<normal x="0" y="0" z="1" />
+					<maxdisth v="2" comment="Maximum distance to boundary limit. It uses H*maxdisth (default=2)" />		
+				</boundnormal_plane>
+			</initialize>
+		</special>
+		<parameters>
+			<parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />	
+			<parameter key="Boundary" value="2" comment="Boundary method 1:DBC, 2:mDBC (default=1)" />
+			<parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+			<parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+			<parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+			<parameter key="ViscoTreatment" value="2" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+			<parameter key="Visco" value="0.1" comment="Viscosity value" /> % Note alpha can depend on the resolution. A value of 0.01 is recommended for near irrotational flows.
+			<parameter key="ViscoBoundFactor" value="1" comment="Multiply viscosity value with boundary (default=1)" />
+			<parameter key="DensityDT" value="3" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+			<parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+			<parameter key="Shifting" value="2" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+			<parameter key="ShiftCoef" value="-2" comment="Coefficient for shifting computation (default=-2)" />
+			<parameter key="ShiftTFS" value="1.5" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+			<parameter key="RigidAlgorithm" value="1" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+			<parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+			<parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+			<parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+			<parameter key="TimeMax" value="5.0" comment="Time of simulation" units_comment="seconds" />
+			<parameter key="TimeOut" value="0.01" comment="Time out data" units_comment="seconds" />
+			<parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+			<parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+			<parameter key="XPeriodicIncZ" value="0.0" comment="Increase of X with periodic BC" />
+			<simulationdomain comment="Defines domain of simulation (default=Uses minimun and maximum position of the generated particles)">
+				<posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+				<posmax x="default" y="default" z="default" />
+			</simulationdomain>		
+		</parameters>
+	</execution>
+</case>
+
+  

@@ -1,0 +1,277 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<case app="GenCase v5.4.354.01 (07-04-2025)" date="24-12-2026 16:35:42">
+    <casedef>
+        <constantsdef>
+            <gravity x="0" y="0" z="-9.81" comment="Gravitational acceleration" units_comment="m/s^2" />
+            <rhop0 value="1000" comment="Reference density of the fluid" units_comment="kg/m^3" />
+            <rhopgradient value="3" comment="Initial density gradient 1:Rhop0, 2:Water column, 3:Max. water height (default=2)" />
+            <hswl value="0" auto="true" comment="Maximum still water level to calculate speedofsound using coefsound" units_comment="metres (m)" />
+            <gamma value="7" comment="Polytropic constant for water used in the state equation" />
+            <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
+            <coefsound value="20" comment="Coefficient to multiply speedsystem" />
+            <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedofsound=coefsound*speedsystem)" />
+            <coefh value="1.2" comment="Coefficient to calculate the smoothing length (h=coefh*sqrt(3*dp^2) in 3D)" />
+            <cflnumber value="0.2" comment="Coefficient to multiply dt" />
+        </constantsdef>
+        <mkconfig boundcount="230" fluidcount="9">
+            <mkorientfluid mk="0" orient="Xyz" />
+        </mkconfig>
+        <geometry>
+            <definition dp="0.01">
+                <pointref x="0" y="0" z="0" />
+                <pointmin x="-3.5" y="0" z="-1" />
+                <pointmax x="7" y="0" z="1" />
+            </definition>
+            <commands>
+                <mainlist>
+                    <setshapemode>real | dp | bound</setshapemode>
+                    <!-- Piston mk=10 -->
+                    <setdrawmode mode="full" />
+                    <setmkbound mk="10" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-2.01" y="-1" z="-0.9" />
+                        <size x="0.01" y="2" z="1.45" />
+                    </drawbox>
+                    <!-- Tank mk=0 -->
+                    <setmkbound mk="0" />
+                    <drawprism mask="1 | 2 | 7 | 8 | 9">
+                        <point x="5" y="-1" z="0.5" />
+                        <point x="3" y="-1" z="-0.45" />
+                        <point x="1" y="-1" z="-0.45" />
+                        <point x="1" y="-1" z="-0.9" />
+                        <point x="-2.5" y="-1" z="-0.9" />
+                        <point x="-2.5" y="-1" z="0.5" />
+                        <point x="5" y="1" z="0.5" />
+                        <point x="3" y="1" z="-0.45" />
+                        <point x="1" y="1" z="-0.45" />
+                        <point x="1" y="1" z="-0.9" />
+                        <point x="-2.5" y="1" z="-0.9" />
+                        <point x="-2.5" y="1" z="0.5" />
+                    </drawprism>
+                    <!-- Floating box mk=50 -->
+                    <setmkbound mk="50" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="0" y="-1" z="-0.1" />
+                        <size x="0.4" y="2" z="0.2" />
+                    </drawbox>
+                    <!-- Floating box mk=45 -->
+                    <setmkbound mk="45" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="1.6" y="-1" z="-0.1" />
+                        <size x="0.4" y="2" z="0.2" />
+                    </drawbox>
+                    <!-- Fluid -->
+                    <setmkfluid mk="0" />
+                    <fillbox x="0.5" y="0" z="-0.25">
+                        <modefill>void</modefill>
+                        <point x="-2.5" y="-1" z="-0.9" />
+                        <size x="9" y="2" z="0.9" />
+                    </fillbox>
+                    <shapeout file="" reset="true" />
+                </mainlist>
+            </commands>
+        </geometry>
+        <floatings>
+            <!-- rhop = 500kg/m^3 -->
+            <floating mkbound="50" relativeweight="0.5" />
+            <floating mkbound="45" relativeweight="0.5" />
+        </floatings>
+        <motion>
+            <objreal ref="10">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+    </casedef>
+    <execution>
+        <special>
+            <wavepaddles>
+                <piston>
+                    <mkbound value="10" comment="Mk-Bound of selected particles" />
+                    <waveorder value="2" comment="Order wave generation 1:1st order, 2:2nd order (def=1)" />
+                    <start value="0" comment="Start time (def=0)" />
+                    <duration value="0" comment="Movement duration, Zero is the end of simulation (def=0)" />
+                    <depth value="0.9" comment="Fluid depth (def=0)" />
+                    <pistondir x="1" y="0" z="0" comment="Movement direction (def=(1,0,0))" />
+                    <waveheight value="0.20" comment="Wave height" />
+                    <waveperiod value="1.6" comment="Wave period" />
+                    <phase value="0" comment="Initial wave phase in function of PI (def=0)" />
+                    <ramp value="1" comment="Periods of ramp (def=0)" />
+                </piston>
+            </wavepaddles>
+            <moorings>
+                <savevtk_moorings value="true" comment="Saves vtk with moorings (default=true)" />
+                <savevtk_lines value="true" comment="Saves vtk with mooring lines (default=true)" />
+                <savecsv_points value="true" comment="Saves csv with link points (default=true)" />
+                <savevtk_points value="false" comment="Saves vtk with link points (default=false)" />
+                <mooredfloatings>
+                    <floating mkbound="50" comment="Mkbound of the Floating body the mooring is linked to" />
+                    <floating mkbound="45" comment="Mkbound of the Floating body the mooring is linked to" />
+                </mooredfloatings>
+                <!-- <moordyn file="moordyn.xml" />  % Loads the configuration of the file indicates in attrtibute "file"  -->
+                <moordyn comment="MoorDyn configuration">%Loads the next configuration
+                    <solverOptions>
+                        <waterDepth value="0.45" comment="Water depth" units_comment="m" />
+                        <freesurface value="0" comment="Z position of the water free surface.(default=0)" />
+                        <kBot value="3.0e6" comment="Bottom stiffness constant. (default=3.0e6)" units_comment="Pa/m" />
+                        <cBot value="3.0e5" comment="Bottom damping constant. (default=3.0e5)" units_comment="Pa*s/m" />
+                        <dtM value="0.0001" comment="Desired mooring model time step. (default=0.0001)" />
+                        <waveKin value="0" comment="Wave kinematics flag ( 0: neglect [the only option currently supported] ). (default=0)" />
+                        <writeUnits value="yes" comment="Write units line. value=[yes|no]. (default=yes)" />
+                        <frictionCoefficient value="0" comment="General bottom friction coefficient, as a start. (default=0.0)" />
+                        <fricDamp value="200" comment="Damping coefficient used to model the friction with speeds near zero. (default=200.0)" />
+                        <statDynFricScale value="1.0" comment="Ratio between static and dynamic friction (mu_static/mu_dynamic). (default=1.0)" />
+                        <dtIC value="1.0" comment="Period to analyse convergence of dynamic relaxation for initial conditions. (default=1.0)" units_comment="s" />
+                        <cdScaleIC value="2" comment="Factor to scale drag coefficients during dynamic relaxation for initial conditions. (default=5)" />
+                        <threshIC value="0.001" comment="Convergence threshold for for initial conditions. (default=0.001)" />
+                        <tmaxIC value="1" comment="Maximum time for initial conditions without convergence.(default=0)" units_comment="s" />
+                    </solverOptions>
+                    <bodies>
+                        <body ref="50" comment="Fluid driven object to attach mooring lines.">
+                            <depth value="0.9" comment="Water depth for current object. This value overwrites the global water depth only for its lines." units_comment="m" />
+                        </body>
+                        <body ref="45" comment="Floating driven structure to attach mooring lines." />
+                    </bodies>
+                    <lines>
+                        <linedefault comment="Shared properties for each line.">
+                            <ea value="2.9e3" comment="Line stiffness, product of elasticity modulus and cross-sectional area." units_comment="N" />
+                            <diameter value="3.656E-3" comment="Volume-equivalent diameter of the line." units_comment="m" />
+                            <massDenInAir value="0.0607" comment="Mass per unit length of the line." units_comment="kg/m" />
+                            <ba value="-0.8" comment="Line internal damping (BA/-zeta). (default=-0.8)" units_comment="Ns" />
+                            <can value="1.0" comment="Transverse added mass coefficient (with respect to line displacement). (default=1.0)" />
+                            <cat value="0.0" comment="Tangential added mass coefficient (with respect to line displacement). (default=0.0)" />
+                            <cdn value="1.6" comment="Transverse drag coefficient (with respect to frontal area, d*l). (default=1.6)" />
+                            <cdt value="0.05" comment="Tangential drag coefficient (with respect to surface area, π*d*l). (default=0.05)" />
+                            <outputFlags value="p" comment="Node output properties.(default=-) [-:None|p:Positions|v:Telocities|U:Wave Velocities|t:Tension|D:Hydrodynamic Drag Force|c=Internal Damping|s:Strain of each segment|d: rate of strain of each segment]" />
+                        </linedefault>
+                        <line>%line 0
+                            <vesselconnection bodyref="50" x="0" y="0.0" z="-0.1" />
+                            <fixconnection x="-0.2" y="0.0" z="-0.9" />
+                            <length value="0.85" comment="Unstretched length." units_comment="(m)" />
+                            <segments value="20" />
+                        </line>
+                        <line>%line 1
+                            <vesselconnection bodyref="50" x="0.4" y="0.0" z="-0.1" />
+                            <fixconnection x="0.6" y="0.0" z="-0.9" />
+                            <length value="0.85" comment="Unstretched length." units_comment="(m)" />
+                            <segments value="20" />
+                        </line>
+                        <line>%line 2
+                            <vesselconnection bodyref="45" x="1.6" y="0.0" z="-0.1" />
+                            <fixconnection x="1.4" y="0.0" z="-0.45" />
+                            <length value="0.45" comment="Unstretched length." units_comment="(m)" />
+                            <segments value="20" />
+                        </line>
+                        <line>%line 3
+                            <vesselconnection bodyref="45" x="2" y="0.0" z="-0.1" />
+                            <fixconnection x="2.2" y="0.0" z="-0.45" />
+                            <length value="0.45" comment="Unstretched length." units_comment="(m)" />
+                            <segments value="20" />
+                        </line>
+                    </lines>
+                    <savedata comment="Saves CSV with the connection properties.">
+                        <tension value="true" comment="Stores tensions at the connections.(default: value=false)" />
+                        <force value="true" comment="Stores forces at the connections.(default: value=false)" />
+                        <velocity value="true" comment="Stores velocities at the connections.(default: value=false)" />
+                        <position value="true" comment="Stores positions at the connections.(default: value=false)" />
+                    </savedata>
+                </moordyn>
+            </moorings>
+        </special>
+        <parameters>
+            <parameter key="SavePosDouble" value="0" comment="Saves particle position using double precision (default=0)" />
+            <parameter key="StepAlgorithm" value="2" comment="Step Algorithm 1:Verlet, 2:Symplectic (default=1)" />
+            <parameter key="VerletSteps" value="40" comment="Verlet only: Number of steps to apply Euler timestepping (default=40)" />
+            <parameter key="Kernel" value="2" comment="Interaction Kernel 1:Cubic Spline, 2:Wendland (default=2)" />
+            <parameter key="ViscoTreatment" value="1" comment="Viscosity formulation 1:Artificial, 2:Laminar+SPS (default=1)" />
+            <parameter key="Visco" value="0.01" comment="Viscosity value" />
+            <parameter key="ViscoBoundFactor" value="0" comment="Multiply viscosity value with boundary (default=1)" />
+            <parameter key="DensityDT" value="2" comment="Density Diffusion Term 0:None, 1:Molteni, 2:Fourtakas, 3:Fourtakas(full) (default=0)" />
+            <parameter key="DensityDTvalue" value="0.1" comment="DDT value (default=0.1)" />
+            <parameter key="Shifting" value="0" comment="Shifting mode 0:None, 1:Ignore bound, 2:Ignore fixed, 3:Full (default=0)" />
+            <parameter key="ShiftCoef" value="-2" comment="Coefficient for shifting computation (default=-2)" />
+            <parameter key="ShiftTFS" value="0" comment="Threshold to detect free surface. Typically 1.5 for 2D and 2.75 for 3D (default=0)" />
+            <parameter key="RigidAlgorithm" value="1" comment="Rigid Algorithm 0:collision-free, 1:SPH, 2:DEM, 3:Chrono (default=1)" />
+            <parameter key="FtPause" value="0.0" comment="Time to freeze the floatings at simulation start (warmup) (default=0)" units_comment="seconds" />
+            <parameter key="CoefDtMin" value="0.05" comment="Coefficient to calculate minimum time step dtmin=coefdtmin*h/speedsound (default=0.05)" />
+            <parameter key="DtIni" value="0" comment="Initial time step. Use 0 to defult use (default=h/speedsound)" units_comment="seconds" />
+            <parameter key="DtMin" value="0" comment="Minimum time step. Use 0 to defult use (default=coefdtmin*h/speedsound)" units_comment="seconds" />
+            <parameter key="DtFixed" value="0" comment="Fixed Dt value. Use 0 to disable (default=disabled)" units_comment="seconds" />
+            <parameter key="DtFixedFile" value="NONE" comment="Dt values are loaded from file. Use NONE to disable (default=disabled)" units_comment="milliseconds (ms)" />
+            <parameter key="DtAllParticles" value="0" comment="Velocity of particles used to calculate DT. 1:All, 0:Only fluid/floating (default=0)" />
+            <parameter key="TimeMax" value="10" comment="Time of simulation" units_comment="seconds" />
+            <parameter key="TimeOut" value="0.02" comment="Time out data" units_comment="seconds" />
+            <parameter key="PartsOutMax" value="1" comment="**DEPRECATED** %/100 of fluid particles allowed to be excluded from domain (default=1)" units_comment="decimal" />
+            <parameter key="RhopOutMin" value="700" comment="Minimum rhop valid (default=700)" units_comment="kg/m^3" />
+            <parameter key="RhopOutMax" value="1300" comment="Maximum rhop valid (default=1300)" units_comment="kg/m^3" />
+            <simulationdomain comment="Defines domain of simulation (default=Uses minimum and maximum position of the generated particles)">
+                <posmin x="default" y="default" z="default" comment="e.g.: x=0.5, y=default-1, z=default-10%" />
+                <posmax x="default" y="default" z="default + 50%" />
+            </simulationdomain>
+        </parameters>
+        <particles np="39509" nb="2873" nbf="861" mkboundfirst="10" mkfluidfirst="1">
+            <_summary>
+                <positions units_comment="metres (m)">
+                    <posmin x="-2.5" y="0" z="-0.9" />
+                    <posmax x="5" y="0" z="0.55" />
+                </positions>
+                <fixed count="861" id="0-860" mkcount="1" mkvalues="10" />
+                <moving count="290" id="861-1150" mkcount="1" mkvalues="20" />
+                <floating count="1722" id="1151-2872" mkcount="2" mkvalues="55,60" />
+                <fluid count="36636" id="2873-39508" mkcount="1" mkvalues="1" />
+            </_summary>
+            <fixed mkbound="0" mk="10" begin="0" count="861" />
+            <moving mkbound="10" mk="20" begin="861" count="290" refmotion="0" />
+            <floating mkbound="45" mk="55" begin="1151" count="861">
+                <massbody value="43.05" units_comment="kg" />
+                <masspart value="0.1" units_comment="kg" />
+                <center x="1.8" y="0" z="3.17207e-17" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.15785" v12="0" v13="-1.04083e-18" />
+                    <values v21="0" v22="0.76055" v23="0" />
+                    <values v31="-1.04083e-18" v32="0" v33="0.6027" />
+                </inertia>
+            </floating>
+            <floating mkbound="50" mk="60" begin="2012" count="861">
+                <massbody value="43.05" units_comment="kg" />
+                <masspart value="0.1" units_comment="kg" />
+                <center x="0.2" y="0" z="3.17207e-17" units_comment="metres (m)" />
+                <inertia units_comment="kg*m^2">
+                    <values v11="0.15785" v12="0" v13="-5.37764e-18" />
+                    <values v21="0" v22="0.76055" v23="0" />
+                    <values v31="-5.37764e-18" v32="0" v33="0.6027" />
+                </inertia>
+            </floating>
+            <fluid mkfluid="0" mk="1" begin="2873" count="36636" />
+        </particles>
+        <constants>
+            <data2d value="true" />
+            <data2dposy value="0" units_comment="metres (m)" />
+            <gravity x="0" y="0" z="-9.81" units_comment="m/s^2" />
+            <cflnumber value="0.2" />
+            <gamma value="7" />
+            <rhop0 value="1000" units_comment="kg/m^3" />
+            <dp value="0.01" units_comment="metres (m)" />
+            <h value="0.016970562748" units_comment="metres (m)" />
+            <b value="493302.85714" units_comment="Pascal (Pa)" />
+            <massbound value="0.1" units_comment="kg" />
+            <massfluid value="0.1" units_comment="kg" />
+        </constants>
+        <uservars>
+            <varnum name="VResId" value="0" />
+        </uservars>
+        <motion>
+            <objreal ref="0">
+                <begin mov="1" start="0" />
+                <mvnull id="1" />
+            </objreal>
+        </motion>
+        <vtkout mkboundfirst="10" mkfluidfirst="1">
+            <vtkfile name="CaseSteppedTank__Dp.vtk" mk="10,20,55,60" mkbound="0,10,45,50" />
+            <vtkfile name="CaseSteppedTank__Actual.vtk" mk="10,20,55,60" mkbound="0,10,45,50" />
+        </vtkout>
+    </execution>
+</case>
