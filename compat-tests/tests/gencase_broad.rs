@@ -117,7 +117,9 @@ fn gencase_matches_real_gencase_on_broad_set() {
     if std::env::var_os("RSPH_BROAD_PRINTS").is_some() {
         return;
     }
-    let rows = summary();
+    // RSPH_BROAD_ONLY=TEXT: only the cases whose name contains TEXT (while working on a rule).
+    let only = std::env::var("RSPH_BROAD_ONLY").ok();
+    let rows: Vec<Row> = summary().into_iter().filter(|r| only.as_ref().is_none_or(|o| r.name.contains(o.as_str()))).collect();
     let (mut ok, mut warned, mut silent, mut refused) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut not_finished = 0;
     for r in &rows {
@@ -149,6 +151,9 @@ fn gencase_matches_real_gencase_on_broad_set() {
     }
     for r in &refused {
         println!("REFUSED  {r}");
+    }
+    if only.is_some() {
+        return;
     }
     assert!(ok.len() >= MIN_MATCHING, "only {} cases identical (floor {MIN_MATCHING})", ok.len());
     assert!(silent.len() <= MAX_SILENT, "{} cases differ from GenCase silently (ceiling {MAX_SILENT})", silent.len());
