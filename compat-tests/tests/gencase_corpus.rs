@@ -10,11 +10,12 @@ use rsph::gencase::generate;
 use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching: a regression below this many exact matches fails.
-/// Raise it as shapes are added (the issue's goal is 80% of the generated cases). 29 since
+/// Raise it as shapes are added (the issue asks 30 of 35 or better). 30 since GenCase's automatic
+/// depth rule (collect.rs Depth) gave one more case its B; before that 29, since
 /// the mDBC normals are compared too: 30_ChronoFlexibleObstacle's particles match but its
 /// normals come from its `hdp` surface, which has 6 shapes fewer than GenCase's (the known
 /// shapeout mismatch, `src/gencase/shapes.rs`), so 463 of its 10,751 normals differ.
-const MIN_MATCHING: usize = 29;
+const MIN_MATCHING: usize = 30;
 
 enum Outcome {
     Match,

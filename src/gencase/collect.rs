@@ -52,6 +52,56 @@ impl Up {
     }
 }
 
+/// GenCase's automatic depth (`hswl auto`), in cells: the tallest run of water in any column
+/// along gravity, where a run is the consecutive water cells of the column (any fluid mk)
+/// and ends one cell higher when a boundary particle sits right on top of it. Cells, not
+/// positions: (zmax - zmin) in double misses B by an ulp in corpus 07, 32, 38, 45.
+///
+/// Read off the real GenCase v5.4 on probes of a 1 x 1 m fluid box at dp 0.1
+/// (compat-tests/data/gencase_probes/depth, README there): two boxes side by side at different
+/// heights give the taller one's height, not the overall range (1 m, not 2 m); a void row
+/// through the box splits it (0.4 m); a boundary row over its top row gives 1 m and one under
+/// its bottom row 0.9 m; a boundary row through the middle 0.5 m (the lower half's 0.4 m and
+/// the boundary cell on it). The liquid-gas examples' tanks, closed at the top, are why this
+/// matters: each gets a depth one dp above its fluid's range (v50 CaseDambreak_LiquidGas
+/// 0.996 m for fluid at -0.496..0.496 m).
+#[derive(Default)]
+struct Depth {
+    /// Per column: (height, is water) of every particle cell.
+    columns: std::collections::HashMap<(usize, usize), Vec<(i64, bool)>>,
+}
+
+impl Depth {
+    fn add(&mut self, up: &Up, c: [usize; 3], water: bool) {
+        self.columns.entry(up.column(c)).or_default().push((up.height(c), water));
+    }
+
+    /// The depth in cells; None without water.
+    fn cells(mut self) -> Option<i64> {
+        let mut best = None;
+        for col in self.columns.values_mut() {
+            col.sort_unstable();
+            col.dedup_by_key(|e| e.0);
+            let mut k = 0;
+            while k < col.len() {
+                if !col[k].1 {
+                    k += 1;
+                    continue;
+                }
+                let bottom = col[k].0;
+                while k + 1 < col.len() && col[k + 1].1 && col[k + 1].0 == col[k].0 + 1 {
+                    k += 1;
+                }
+                let lid = k + 1 < col.len() && col[k + 1].0 == col[k].0 + 1;
+                let run = col[k].0 - bottom + i64::from(lid);
+                best = Some(best.map_or(run, |b: i64| b.max(run)));
+                k += 1;
+            }
+        }
+        best
+    }
+}
+
 /// The order of particles inside a block: axes from slowest to fastest, each ascending or
 /// descending. GenCase's default is x, y, z ascending (ids run up each column);
 /// `<mkorientfluid orient="Xyz">` makes x descending (8 corpus cases).
@@ -195,12 +245,10 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
     }
 
     let up = Up::of(case.ctes.gravity);
-    // Depth: the fluid's height in whole cells along gravity, plus floating bodies when the
-    // density follows the water column (rhopgradient 2; corpus 18: depth 0.54 m to the
-    // body's top, while 42 with rhopgradient 3 gives 0.43 m). Cells, not positions:
-    // (zmax - zmin) in double misses B by an ulp in corpus 07, 32, 38, 45.
+    // Floating bodies are part of the water column when the density follows it (rhopgradient
+    // 2; corpus 18: depth 0.54 m to the body's top, while 42 with rhopgradient 3 gives 0.43 m).
     let with_floating = case.ctes.rhopgradient == RhopGradient::WaterColumn && !floating.is_empty();
-    let mut hrange: Option<(i64, i64)> = None;
+    let mut depth = Depth::default();
     let mut ps = ParticleSet::default();
     let mut cell_of: Vec<usize> = Vec::new();
     for (&(kind, mk), cells) in &groups {
@@ -222,11 +270,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
         let quarter = if lat.data2d { DVec3::new(0.25, 0.0, 0.25) } else { DVec3::splat(0.25) } * lat.dp;
         for &c in cells {
             let cc = lat.coords(c);
-            if kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating) {
-                let h = up.height(cc);
-                let (lo, hi) = hrange.unwrap_or((h, h));
-                hrange = Some((lo.min(h), hi.max(h)));
-            }
+            depth.add(&up, cc, kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
             let p = lat.pos(cc);
             for q in if bcc { vec![p - quarter, p + quarter] } else { vec![p] } {
                 ps.idp.push(ps.pos.len() as u32);
@@ -236,11 +280,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
             }
         }
         for &(p, c) in free_groups.get(&(kind, mk)).map(Vec::as_slice).unwrap_or(&[]) {
-            if kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating) {
-                let h = up.height(lat.coords(c));
-                let (lo, hi) = hrange.unwrap_or((h, h));
-                hrange = Some((lo.min(h), hi.max(h)));
-            }
+            depth.add(&up, lat.coords(c), kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
             ps.idp.push(ps.pos.len() as u32);
             ps.pos.push(p.to_array());
             ps.block.push(block);
@@ -255,7 +295,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
     ps.pos.shrink_to_fit();
     ps.block.shrink_to_fit();
     ps.vel = vec![[0.0; 3]; n];
-    let ext = hrange.map(|(lo, hi)| FluidExtent { zmin: 0.0, zmax: (hi - lo) as f64 * geo.dp });
+    let ext = depth.cells().map(|n| FluidExtent { zmin: 0.0, zmax: n as f64 * geo.dp });
     let ctes = Constants::resolve(&case.ctes, geo.dp, geo.data2d, geo.pointmin.y, ext);
     ps.rhop = vec![ctes.rhop0 as f32; n];
     let fluid_of = |ps: &ParticleSet, i: usize, mk: Option<u16>| {
