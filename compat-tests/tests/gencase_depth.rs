@@ -1,7 +1,7 @@
 //! GenCase's automatic depth (`<hswl auto="true">`, which sets the speed of sound and so B),
 //! against the real GenCase v5.4 on probes of our own (compat-tests/data/gencase_probes/depth,
 //! README there): fluid boxes side by side, stacked, split by void or boundary rows, with a
-//! boundary row on top or below. GenCase prints the depth it used as "Maximum depth: D".
+//! boundary row on top or below, and under a tilted gravity. GenCase prints the depth it used as "Maximum depth: D".
 
 use std::path::PathBuf;
 
@@ -20,8 +20,9 @@ fn automatic_depth_matches_gencase() {
         let g = generate(&Case::load(&e.path()).unwrap()).unwrap();
         let got = g.constants.hswl.unwrap();
         println!("{stem}: rsph depth {got}, GenCase {want}");
-        assert!((got - want).abs() < 1e-9, "{stem}: rsph depth {got} m, GenCase {want} m");
+        // GenCase prints 6 significant digits.
+        assert!((got - want).abs() <= 5e-6 * want.abs(), "{stem}: rsph depth {got} m, GenCase {want} m");
         n += 1;
     }
-    assert!(n >= 16, "{n} probes");
+    assert!(n >= 31, "{n} probes");
 }

@@ -52,53 +52,76 @@ impl Up {
     }
 }
 
-/// GenCase's automatic depth (`hswl auto`), in cells: the tallest run of water in any column
-/// along gravity, where a run is the consecutive water cells of the column (any fluid mk)
-/// and ends one cell higher when a boundary particle sits right on top of it. Cells, not
-/// positions: (zmax - zmin) in double misses B by an ulp in corpus 07, 32, 38, 45.
+/// GenCase's automatic depth (`hswl auto`). Each water cell has a run along every axis: the
+/// consecutive water cells (any fluid mk) through it, one cell longer where a boundary
+/// particle sits right after the run's upper end; the depth is the largest, over water cells,
+/// of the length of the vector of those runs (in metres) each scaled by gravity's direction
+/// cosine on its axis. With gravity along -z that is the tallest column of water; a tilted
+/// gravity adds the rows' share. Cells, not positions: (zmax - zmin) in double misses B by an
+/// ulp in corpus 07, 32, 38, 45.
 ///
-/// Read off the real GenCase v5.4 on probes of a 1 x 1 m fluid box at dp 0.1
-/// (compat-tests/data/gencase_probes/depth, README there): two boxes side by side at different
-/// heights give the taller one's height, not the overall range (1 m, not 2 m); a void row
-/// through the box splits it (0.4 m); a boundary row over its top row gives 1 m and one under
-/// its bottom row 0.9 m; a boundary row through the middle 0.5 m (the lower half's 0.4 m and
-/// the boundary cell on it). The liquid-gas examples' tanks, closed at the top, are why this
-/// matters: each gets a depth one dp above its fluid's range (v50 CaseDambreak_LiquidGas
-/// 0.996 m for fluid at -0.496..0.496 m).
+/// Read off the real GenCase v5.4 on probes of a fluid box at dp 0.1
+/// (compat-tests/data/gencase_probes/depth, README there). Gravity along -z: two boxes side
+/// by side at different heights give the taller one's height, not the overall range (1 m,
+/// not 2 m); a void row through the box splits it (0.4 m); a boundary row over its top row
+/// gives 1 m and one under its bottom row 0.9 m; a boundary row through the middle 0.5 m (the
+/// lower half's 0.4 m and the boundary cell on it). Gravity (0.855, 0, -9.773): a w x h box
+/// gives sqrt((w gx)^2 + (h gz)^2)/|g| (w/h from 0.5 to 4, exactly proportional to h), a void
+/// column splits the rows, a boundary column after the rows' +x end lengthens them and one
+/// before their start does not; a wide thin box beside a 1 x 1 one does not combine with it.
+/// The liquid-gas examples' tanks, closed at the top, are why the boundary cell matters (v50
+/// CaseDambreak_LiquidGas: 0.996 m for fluid at -0.496..0.496 m), the open channel's tilted
+/// gravity why the rows do (v50/v52 CaseOpenChannel_Re100: 1.18352 m for 8 x 0.96 m of water).
 #[derive(Default)]
 struct Depth {
-    /// Per column: (height, is water) of every particle cell.
-    columns: std::collections::HashMap<(usize, usize), Vec<(i64, bool)>>,
+    /// Every particle cell and whether it is water.
+    cells: Vec<([usize; 3], bool)>,
 }
 
 impl Depth {
-    fn add(&mut self, up: &Up, c: [usize; 3], water: bool) {
-        self.columns.entry(up.column(c)).or_default().push((up.height(c), water));
+    fn add(&mut self, c: [usize; 3], water: bool) {
+        self.cells.push((c, water));
     }
 
-    /// The depth in cells; None without water.
-    fn cells(mut self) -> Option<i64> {
-        let mut best = None;
-        for col in self.columns.values_mut() {
-            col.sort_unstable();
-            col.dedup_by_key(|e| e.0);
-            let mut k = 0;
-            while k < col.len() {
-                if !col[k].1 {
-                    k += 1;
+    /// The depth in metres for gravity `g` on a lattice of spacing `dp`; None without water.
+    fn metres(mut self, g: DVec3, dp: f64) -> Option<f64> {
+        // One entry per cell; water wins where a free particle shares a lattice cell.
+        self.cells.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(b.1.cmp(&a.1)));
+        self.cells.dedup_by_key(|e| e.0);
+        let unit = g / g.length();
+        let mut sq = vec![0.0f64; self.cells.len()];
+        let mut order: Vec<usize> = (0..self.cells.len()).collect();
+        for axis in (0..3).filter(|&a| unit[a] != 0.0) {
+            let (p, q) = ((axis + 1) % 3, (axis + 2) % 3);
+            let key = |k: usize| {
+                let c = self.cells[k].0;
+                (c[p], c[q], c[axis])
+            };
+            order.sort_unstable_by_key(|&k| key(k));
+            let mut i = 0;
+            while i < order.len() {
+                if !self.cells[order[i]].1 {
+                    i += 1;
                     continue;
                 }
-                let bottom = col[k].0;
-                while k + 1 < col.len() && col[k + 1].1 && col[k + 1].0 == col[k].0 + 1 {
-                    k += 1;
+                let start = i;
+                let next_to = |a: usize, b: usize| {
+                    let (ka, kb) = (key(order[a]), key(order[b]));
+                    ka.0 == kb.0 && ka.1 == kb.1 && kb.2 == ka.2 + 1
+                };
+                while i + 1 < order.len() && self.cells[order[i + 1]].1 && next_to(i, i + 1) {
+                    i += 1;
                 }
-                let lid = k + 1 < col.len() && col[k + 1].0 == col[k].0 + 1;
-                let run = col[k].0 - bottom + i64::from(lid);
-                best = Some(best.map_or(run, |b: i64| b.max(run)));
-                k += 1;
+                let lid = i + 1 < order.len() && next_to(i, i + 1);
+                let run = (key(order[i]).2 - key(order[start]).2) as f64 + if lid { 1.0 } else { 0.0 };
+                let part = run * dp * unit[axis];
+                for &k in &order[start..=i] {
+                    sq[k] += part * part;
+                }
+                i += 1;
             }
         }
-        best
+        self.cells.iter().zip(&sq).filter(|(c, _)| c.1).map(|(_, &v)| v.sqrt()).reduce(f64::max)
     }
 }
 
@@ -270,7 +293,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
         let quarter = if lat.data2d { DVec3::new(0.25, 0.0, 0.25) } else { DVec3::splat(0.25) } * lat.dp;
         for &c in cells {
             let cc = lat.coords(c);
-            depth.add(&up, cc, kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
+            depth.add(cc, kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
             let p = lat.pos(cc);
             for q in if bcc { vec![p - quarter, p + quarter] } else { vec![p] } {
                 ps.idp.push(ps.pos.len() as u32);
@@ -280,7 +303,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
             }
         }
         for &(p, c) in free_groups.get(&(kind, mk)).map(Vec::as_slice).unwrap_or(&[]) {
-            depth.add(&up, lat.coords(c), kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
+            depth.add(lat.coords(c), kind == BlockKind::Fluid || (with_floating && kind == BlockKind::Floating));
             ps.idp.push(ps.pos.len() as u32);
             ps.pos.push(p.to_array());
             ps.block.push(block);
@@ -295,7 +318,7 @@ pub fn collect(case: &Case, geo: &Geometry, canvas: &Canvas) -> Result<(Particle
     ps.pos.shrink_to_fit();
     ps.block.shrink_to_fit();
     ps.vel = vec![[0.0; 3]; n];
-    let ext = depth.cells().map(|n| FluidExtent { zmin: 0.0, zmax: n as f64 * geo.dp });
+    let ext = depth.metres(case.ctes.gravity, geo.dp).map(|d| FluidExtent { zmin: 0.0, zmax: d });
     let ctes = Constants::resolve(&case.ctes, geo.dp, geo.data2d, geo.pointmin.y, ext);
     ps.rhop = vec![ctes.rhop0 as f32; n];
     let fluid_of = |ps: &ParticleSet, i: usize, mk: Option<u16>| {
