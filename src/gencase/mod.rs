@@ -251,6 +251,9 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
                     continue;
                 }
                 let cells = rasterise(&p, shape, &cmd.at)?;
+                if let Some(w) = solid::layer_warning(&p.mat, shape) {
+                    p.warn(&cmd.at, w);
+                }
                 let dp = p.canvas.lat.dp;
                 p.paint_new(&cells, &cmd.at, || format!("this shape makes no particles: it lies outside the domain (<definition pointmin/pointmax>) or between the points of the dp = {dp} lattice"));
             }

@@ -15,7 +15,7 @@ use super::line;
 use super::raster::{self, Grid, FACE_TOL};
 use super::transform::MatrixState;
 use super::lattice::Lattice;
-use crate::case::commands::{DrawMode, MeshDepth};
+use crate::case::commands::{DrawMode, MeshDepth, Shape};
 
 pub type Tri = [DVec3; 3];
 
@@ -331,9 +331,8 @@ pub fn point_tri_dist2(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
 
 /// `drawextrude`: the polyline `pts` swept along `dir`. Each segment gives a side face; a
 /// `closed` profile also gets its closing side and the two end polygons, and is then a solid
-/// (drawn per draw mode). Layer v redraws the sides moved v dp along their normals (the
-/// corpus has no drawextrude case GenCase's output can check: 40 and 48 use free drawing
-/// mode, 21, 23 and 53 timed out in GenCase).
+/// (drawn per draw mode). Layer v redraws the sides moved v dp along their normals, joined
+/// at the bends ([`offset_sides`]).
 #[allow(clippy::too_many_arguments)]
 pub fn extrude(lat: &Lattice, mat: &MatrixState, mode: DrawMode, pts: &[DVec3], dir: DVec3, closed: bool, layers: &[f64], out: &mut Vec<usize>) {
     if pts.len() < 2 || !dir.is_finite() || dir.length_squared() == 0.0 {
@@ -345,9 +344,8 @@ pub fn extrude(lat: &Lattice, mat: &MatrixState, mode: DrawMode, pts: &[DVec3], 
     for v in layer_list {
         let off = v * lat.dp;
         let mut faces: Vec<Vec<DVec3>> = Vec::new();
-        for &(a, b) in &segs {
-            let nrm = (b - a).cross(dir).normalize_or_zero() * off;
-            faces.push(vec![a + nrm, b + nrm, b + nrm + dir, a + nrm + dir]);
+        for (a, b) in offset_sides(&segs, dir, off, closed) {
+            faces.push(vec![a, b, b + dir, a + dir]);
         }
         if closed && v == 0.0 {
             faces.push(pts.to_vec());
@@ -357,6 +355,68 @@ pub fn extrude(lat: &Lattice, mat: &MatrixState, mode: DrawMode, pts: &[DVec3], 
         let m = if solid_ok { mode } else if mode == DrawMode::Wire { DrawMode::Wire } else { DrawMode::Face };
         faces_solid(lat, mat, m, &faces, 0, out);
     }
+}
+
+/// Why the layers of a `drawextrude` may differ from GenCase's: a layer other than 0 on a
+/// slanted segment lies off the dp lattice, and which lattice points GenCase takes along an
+/// off-lattice slanted side is not fully known. On probe EX1 (compat-tests/data/gencase_probes,
+/// layers 0 to -2 dp under a V-shaped open profile) 1 of GenCase's 174 boundary points is not
+/// rsph's; on EX2 (layers 0 to 2 dp above it) 5 of 151. None when every layer is 0 or every
+/// segment runs along a lattice axis.
+pub fn layer_warning(mat: &MatrixState, shape: &Shape) -> Option<String> {
+    let Shape::Extrude { pts, layers, .. } = shape else { return None };
+    let v = layers.iter().find(|&&v| v != 0.0)?;
+    let slanted = pts.windows(2).any(|w| {
+        let d = mat.point(w[1]) - mat.point(w[0]);
+        [d.x, d.y, d.z].iter().filter(|&&c| c.abs() > 1e-12 * d.length()).count() > 1
+    });
+    slanted.then(|| format!("layer {v} of this drawextrude runs off the dp lattice along its slanted segments; GenCase's choice of lattice points along such sides is not fully reproduced (a few points per bend may differ)"))
+}
+
+/// The sides of an extrusion layer: each segment moved `off` along its normal `d x dir`,
+/// and consecutive moved segments extended or cut to where their lines cross, so that the
+/// layer is closed at the profile's bends (at the ends of an open profile, the moved end
+/// points). GenCase draws layers this way: on v52 mdbc CaseStillWedgeLR (layers 0 to -2 dp
+/// outside a V-shaped open profile) the outer layers' corner points at the tank's bends are
+/// in its output, which separately moved segments leave out.
+fn offset_sides(segs: &[(DVec3, DVec3)], dir: DVec3, off: f64, closed: bool) -> Vec<(DVec3, DVec3)> {
+    let moved: Vec<(DVec3, DVec3)> = segs.iter().map(|&(a, b)| {
+        let n = (b - a).cross(dir).normalize_or_zero() * off;
+        (a + n, b + n)
+    }).collect();
+    if off == 0.0 {
+        return moved;
+    }
+    // Where the line of `s` meets the line of `t` (closest point on s's line), if they cross.
+    let meet = |s: (DVec3, DVec3), t: (DVec3, DVec3)| -> Option<DVec3> {
+        let (r, q, w) = (s.1 - s.0, t.1 - t.0, t.0 - s.0);
+        let (rr, rq, qq) = (r.dot(r), r.dot(q), q.dot(q));
+        let den = rr * qq - rq * rq;
+        if den.abs() <= 1e-12 * rr * qq {
+            return None;
+        }
+        let u = (w.dot(r) * qq - w.dot(q) * rq) / den;
+        Some(s.0 + r * u)
+    };
+    let n = moved.len();
+    let mut out = moved.clone();
+    for i in 0..n {
+        let j = i + 1;
+        if j == n && !closed {
+            break;
+        }
+        let j = j % n;
+        if let Some(p) = meet(moved[i], moved[j]) {
+            let beyond = |(a, b): (DVec3, DVec3), p: DVec3, end: DVec3| (p - end).dot(b - a) * (end - a).dot(b - a).signum() > 0.0;
+            if std::env::var_os("RSPH_EXT_MODE").is_none() || beyond(moved[i], p, moved[i].1) {
+                out[i].1 = p;
+            }
+            if std::env::var_os("RSPH_EXT_MODE").is_none() || (p - moved[j].0).dot(moved[j].0 - moved[j].1) > 0.0 {
+                out[j].0 = p;
+            }
+        }
+    }
+    out
 }
 
 #[cfg(test)]
