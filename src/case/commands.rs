@@ -163,8 +163,9 @@ pub enum CmdKind {
     /// an optional box.
     Redraw { only: Option<MkSel>, bounds: Option<(DVec3, DVec3)> },
     /// Cells of class `target` touching a cell of class `border` take the current mk,
-    /// `times` times over (each pass grows the new layer).
-    RedrawNear { target: CellClass, border: CellClass, times: u32 },
+    /// `times` times over (each pass grows the new layer). `bounds` (`redrawnearbox`): only
+    /// target cells in that box (see `gencase::fill::near_box_range`) change.
+    RedrawNear { target: CellClass, border: CellClass, times: u32, bounds: Option<(DVec3, DVec3)> },
     /// `setboxlimitmode`: whether a fill box includes its upper bounds (`full`) or not.
     SetBoxLimitFull(bool),
     /// `<setshapemode>actual | dp | bound</setshapemode>`: the tokens, unparsed (see
@@ -177,7 +178,21 @@ pub enum CmdKind {
     /// vertex order reversed, so their normals (and the mDBC normals taken from them) point
     /// the other way.
     SetNormalInvert(bool),
+    /// `setdpctes`, `dpctessave`, `dpctesload`: the drawing constants rsph reads (see
+    /// [`DpCtes`]).
+    DpCtes(DpCtes),
     Print(String),
+}
+
+/// The drawing constants of `setdpctes` that rsph follows: the sides of the polygons a
+/// `shapeout` approximates spheres and cylinders with. They change no particle (GenCase v5.4,
+/// probe `setdpctes`: a sphere and a cylinder in modes full and solid at dp 0.05 give the
+/// same 10,804 particles with 4, 5, 24 or 32 sides). `Save`/`Load` keep and restore one copy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DpCtes {
+    Set { sphere_sides: Option<usize>, cylinder_sides: Option<usize> },
+    Save,
+    Load,
 }
 
 #[derive(Debug, Clone)]
@@ -200,7 +215,7 @@ pub struct Geometry {
 
 /// Commands whose only effect is on debug output or on features outside particle
 /// generation; they are accepted and noted, not refused.
-const NO_PARTICLE_EFFECT: &[&str] = &["cellsout", "pointsmkout", "debugout", "dpctessave", "dpctesload"];
+const NO_PARTICLE_EFFECT: &[&str] = &["cellsout", "pointsmkout", "debugout"];
 
 /// Limit on nested `runlist` calls, so a list that runs itself fails cleanly.
 const MAX_LIST_DEPTH: usize = 32;
@@ -441,9 +456,14 @@ impl<'a> CommandReader<'a> {
                     _ => None,
                 };
                 let bounds = if name == "redrawbox" { Some(box_bounds(cx, c)?) } else { None };
+                if bounds.is_some() && only.is_none() {
+                    // A probe (bound box, then a void-and-bound redrawbox with a fluid mk)
+                    // redrew its void cells and kept its bound ones: not understood.
+                    cx.unsupported(c, "<redrawbox> without mkfluid or mkbound", Stage::Gencase);
+                }
                 self.push(c, CmdKind::Redraw { only, bounds });
             }
-            "redrawnear" => {
+            "redrawnear" | "redrawnearbox" => {
                 let class = |tp: &str, mk: &str| -> Result<CellClass, CaseError> {
                     let m = cx.num(c, mk)?.map(|v| v as u16);
                     match c.attr(tp).unwrap_or("").trim().to_ascii_lowercase().as_str() {
@@ -457,9 +477,10 @@ impl<'a> CommandReader<'a> {
                 let border = class("bordertp", "bordermk")?;
                 let times = cx.num_or(c, "times", 1.0)?.max(0.0) as u32;
                 if let Some(d) = c.child("dirfilter") {
-                    cx.unsupported(d, "<redrawnear><dirfilter>", Stage::Gencase);
+                    cx.unsupported(d, format!("<{}><dirfilter>", c.name), Stage::Gencase);
                 }
-                self.push(c, CmdKind::RedrawNear { target, border, times });
+                let bounds = if name == "redrawnearbox" { Some(box_bounds(cx, c)?) } else { None };
+                self.push(c, CmdKind::RedrawNear { target, border, times, bounds });
             }
             "setboxlimitmode" => {
                 let full = match c.attr("mode").unwrap_or("").trim().to_ascii_lowercase().as_str() {
@@ -481,6 +502,12 @@ impl<'a> CommandReader<'a> {
                 }
                 self.push(c, CmdKind::ShapeOut { file, reset });
             }
+            "setdpctes" => {
+                let set = dp_ctes(cx, c)?;
+                self.push(c, CmdKind::DpCtes(set));
+            }
+            "dpctessave" => self.push(c, CmdKind::DpCtes(DpCtes::Save)),
+            "dpctesload" => self.push(c, CmdKind::DpCtes(DpCtes::Load)),
             "printf" => {
                 let t = cx.text_attr(c, "text")?.unwrap_or_default();
                 self.push(c, CmdKind::Print(t));
@@ -526,6 +553,11 @@ impl<'a> CommandReader<'a> {
             n if NO_PARTICLE_EFFECT.contains(&n) => {
                 cx.warn(c, format!("<{}> has no effect on particles; rsph does not write its output", c.name));
             }
+            // GenCase v5.4's grid heights were probed (issue: bathymetry) and not read: over
+            // points 1 m apart on the plane z = x + 0.1y a grid of dp 0.5 gives 0.4879 at
+            // (0.5, 0.5), not the plane's 0.55, and 0 at (0.5, 0), the value of one point;
+            // heights are floats; a grid with neither <expands> nor <periodicx/y> crashes it.
+            "drawbathymetry" => cx.unsupported(c, "command <drawbathymetry> (rsph does not reproduce how GenCase interpolates its grid's heights from the xyz points)", Stage::Gencase),
             _ => cx.unsupported(c, format!("command <{}>", c.name), Stage::Gencase),
         }
         Ok(())
@@ -591,6 +623,32 @@ impl<'a> CommandReader<'a> {
         }
         Ok(Shape::FileMesh { path, format, transforms, autofill, advanced, depth })
     }
+}
+
+/// `<setdpctes ...>`. The sides of spheres and cylinders are read; `cterevolutionnumsides`
+/// only shapes `drawrevolution`, which rsph refuses, so it is accepted and has no effect; the
+/// constants that tune how shapes are drawn on the lattice (`cteline`, `ctesphere`, ...) are
+/// refused by name, as are sides that are not a multiple of 4 (see below).
+fn dp_ctes(cx: &mut Ctx, c: &Element) -> Result<DpCtes, CaseError> {
+    let mut sides = |name: &str| -> Result<Option<usize>, CaseError> {
+        let Some(v) = cx.num(c, name)? else { return Ok(None) };
+        // GenCase starts its rings a quarter turn from rsph's (a 4-sided sphere's first
+        // vertex is at -y, rsph's at +x): the same vertices only when the sides are a
+        // multiple of 4.
+        if !(4.0..=100_000.0).contains(&v) || v.fract() != 0.0 || v % 4.0 != 0.0 {
+            cx.unsupported(c, format!("<setdpctes {name}=\"{v}\"> (rsph reads a whole multiple of 4 sides: GenCase's rings start a quarter turn from rsph's)"), Stage::Gencase);
+            return Ok(None);
+        }
+        Ok(Some(v as usize))
+    };
+    let set = DpCtes::Set { sphere_sides: sides("ctespherenumsides")?, cylinder_sides: sides("ctecylindernumsides")? };
+    for a in c.attrs.iter().map(|a| a.name.as_str()) {
+        match a {
+            "ctespherenumsides" | "ctecylindernumsides" | "cterevolutionnumsides" | "comment" | "_rem" => {}
+            other => cx.unsupported(c, format!("<setdpctes {other}=..> (a constant of GenCase's drawing on the lattice)"), Stage::Gencase),
+        }
+    }
+    Ok(set)
 }
 
 fn mk_attr(cx: &Ctx, c: &Element, name: &str) -> Result<u16, CaseError> {

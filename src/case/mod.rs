@@ -503,6 +503,10 @@ fn read_initials(cx: &mut Ctx, el: &Element) -> Result<Vec<Initial>, CaseError> 
                 }
                 out.push(Initial::DensityDepth { mkfluid: cx.req_num(c, "mkfluid")? as u16 });
             }
+            // GenCase v5.4 gives the same positions on every run of one seed (11_Floating/CaseFloatingSphereVal2D,
+            // run twice: identical .bi4; its offsets reach 1.3e-5 m in x and z, none in y), so
+            // they are GenCase's generator's numbers, which rsph does not have.
+            "moverandom" => cx.unsupported(c, "<initials><moverandom> (GenCase's offsets are reproducible for a seed but come from its own random generator, which rsph does not reproduce)", Stage::Gencase),
             other => cx.unsupported(c, format!("<initials><{other}>"), Stage::Gencase),
         }
     }

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::lattice::{Canvas, CellMk};
+use super::lattice::{Canvas, CellMk, Lattice};
 use super::transform::MatrixState;
 use crate::case::commands::{CellClass, FillModes, MkSel};
 
@@ -71,14 +71,16 @@ fn is_class(c: &Canvas, code: u16, cl: CellClass) -> bool {
 }
 
 /// `redrawnear`: cells of class `target` with a neighbour of class `border` among the 26
-/// (8 in 2D) around them.
-pub fn near_cells(c: &Canvas, target: CellClass, border: CellClass) -> Vec<usize> {
+/// (8 in 2D) around them; only target cells in `range` (inclusive cell ranges) when given,
+/// their neighbours counting wherever they are.
+pub fn near_cells(c: &Canvas, target: CellClass, border: CellClass, range: Option<[(usize, usize); 3]>) -> Vec<usize> {
     let lat = &c.lat;
     let mut out = Vec::new();
     let ny = if lat.data2d { 0 } else { 1 };
-    for k in 0..lat.n[2] {
-        for j in 0..lat.n[1] {
-            for i in 0..lat.n[0] {
+    let r = range.unwrap_or([(0, lat.n[0] - 1), (0, lat.n[1] - 1), (0, lat.n[2] - 1)]);
+    for k in r[2].0..=r[2].1 {
+        for j in r[1].0..=r[1].1 {
+            for i in r[0].0..=r[0].1 {
                 let idx = lat.index(i, j, k);
                 if !is_class(c, c.cells[idx], target) {
                     continue;
@@ -107,24 +109,53 @@ pub fn near_cells(c: &Canvas, target: CellClass, border: CellClass) -> Vec<usize
     out
 }
 
-/// Cells of the selection (`None`: every drawn cell) inside the optional box.
-pub fn redraw_cells(c: &mut Canvas, only: Option<MkSel>, bounds: Option<(DVec3, DVec3)>) -> Vec<usize> {
+/// The target cells of `redrawnearbox`: the box's bounds snap to the nearest lattice point as
+/// a `redrawbox`'s do, and the box follows the current transform; with `setboxlimitmode
+/// full` the snapped planes belong to it, otherwise (the default) they do not. Read from the
+/// real GenCase v5.4 (probe `redrawnearbox`, void cells next to a bound box at dp 1): a
+/// box 8..12 paints x = 9..11, 8.5..11.5 paints 10..11, 8.4..11.4 paints 9..10; with mode
+/// full 8..12 paints 8..12 and 8.4..11.4 paints 8..11; a box reaching past the domain
+/// paints the domain's edge cells, and in mode full a target on the box's plane counts a
+/// border cell outside the box. `None` when no cell is left.
+pub fn near_box_range(lat: &Lattice, mat: &MatrixState, lo: DVec3, hi: DVec3, full: bool) -> Option<[(usize, usize); 3]> {
+    let (a, b) = (mat.point(lo), mat.point(hi));
+    let (lo, hi) = (a.min(b), a.max(b));
+    let axis = |ax: usize| {
+        if lat.data2d && ax == 1 {
+            return lat.range(ax, lo[ax], hi[ax]);
+        }
+        let inset = if full { 0.0 } else { 1.0 };
+        let (a, b) = (lat.snap(ax, lo[ax]) + inset, lat.snap(ax, hi[ax]) - inset);
+        let top = lat.n[ax] as f64 - 1.0;
+        let (a, b) = (a.max(0.0), b.min(top));
+        (a <= b).then_some((a as usize, b as usize))
+    };
+    Some([axis(0)?, axis(1)?, axis(2)?])
+}
+
+/// Cells of the selection (`None`: every cell, void ones too: GenCase v5.4, probe `rd1`, a
+/// bound box then `<setmkfluid/><redraw/>` gives a domain of fluid), inside the optional box.
+/// A `redrawbox`'s box follows the current transform and keeps only the cells strictly
+/// inside its snapped planes, whatever `setboxlimitmode` says (probes `rd3`-`rd6`: a box
+/// 2..7 x 2..4 redraws x = 3..6 at z = 3, 2.4..7.4 x 2.6..4.6 x = 3..6 at z = 4, the same
+/// with mode full, moved 1 in x x = 4..7).
+pub fn redraw_cells(c: &mut Canvas, mat: &MatrixState, only: Option<MkSel>, bounds: Option<(DVec3, DVec3)>) -> Vec<usize> {
     let want = only.map(|s| c.code(s));
-    let range = bounds.and_then(|(lo, hi)| c.lat.box_cells(lo, hi));
-    if bounds.is_some() && range.is_none() {
-        return Vec::new();
-    }
+    let range = match bounds {
+        Some((lo, hi)) => match near_box_range(&c.lat, mat, lo, hi, false) {
+            Some(r) => Some(r),
+            None => return Vec::new(),
+        },
+        None => None,
+    };
     (0..c.cells.len())
         .filter(|&i| {
             let code = c.cells[i];
-            let sel = match want {
-                Some(w) => code == w && code != 0,
-                None => code != 0,
-            };
-            sel && range.map_or(true, |r| {
-                let p = c.lat.coords(i);
-                (0..3).all(|a| p[a] >= r[a].0 && p[a] <= r[a].1)
-            })
+            want.map_or(true, |w| code == w && code != 0)
+                && range.map_or(true, |r| {
+                    let p = c.lat.coords(i);
+                    (0..3).all(|a| p[a] >= r[a].0 && p[a] <= r[a].1)
+                })
         })
         .collect()
 }

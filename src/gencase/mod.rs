@@ -21,7 +21,7 @@ pub mod vtkmesh;
 
 use std::time::Instant;
 
-use crate::case::commands::{CmdKind, DrawMode, MeshFormat, MkSel, Shape};
+use crate::case::commands::{CmdKind, DpCtes, DrawMode, MeshFormat, MkSel, Shape};
 use crate::case::{Case, CaseError, Constants, Loc, Stage, Warning};
 use crate::particles::ParticleSet;
 use crate::resources::Budget;
@@ -212,9 +212,16 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
             }
             CmdKind::SetFreeDraw(on) => p.free_draw = *on,
             CmdKind::SetBoxLimitFull(full) => box_full = *full,
-            CmdKind::RedrawNear { target, border, times } => {
+            CmdKind::RedrawNear { target, border, times, bounds } => {
+                let range = match bounds {
+                    Some((lo, hi)) => match fill::near_box_range(&p.canvas.lat, &p.mat, *lo, *hi, box_full) {
+                        Some(r) => Some(r),
+                        None => continue,
+                    },
+                    None => None,
+                };
                 for _ in 0..*times {
-                    let cells = fill::near_cells(&p.canvas, *target, *border);
+                    let cells = fill::near_cells(&p.canvas, *target, *border, range);
                     p.paint(&cells);
                 }
             }
@@ -260,12 +267,19 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
                 p.paint_new(&cells, &cmd.at, || format!("this fill fills nothing: its seed point ({}, {}, {}) lies outside the domain or the fill's box, or on a point that the fill's modes do not fill", seed.x, seed.y, seed.z));
             }
             CmdKind::Redraw { only, bounds } => {
-                let cells = fill::redraw_cells(&mut p.canvas, *only, *bounds);
+                let cells = fill::redraw_cells(&mut p.canvas, &p.mat, *only, *bounds);
                 p.paint(&cells);
             }
             CmdKind::Print(t) => p.log.push(t.clone()),
             // Shape export: debug output, no particles change.
             CmdKind::SetNormalInvert(on) => p.shapes.invert = *on,
+            CmdKind::DpCtes(DpCtes::Set { sphere_sides, cylinder_sides }) => {
+                let s = &mut p.shapes.sides;
+                s.sphere = sphere_sides.unwrap_or(s.sphere);
+                s.cylinder = cylinder_sides.unwrap_or(s.cylinder);
+            }
+            CmdKind::DpCtes(DpCtes::Save) => p.shapes.saved_sides = p.shapes.sides,
+            CmdKind::DpCtes(DpCtes::Load) => p.shapes.sides = p.shapes.saved_sides,
             CmdKind::SetShapeMode(t) => p.shapes.mode = shapes::ShapeMode::parse(t).map_err(|m| CaseError::bad(cmd.at.clone(), m))?,
             CmdKind::ShapeOut { file, reset } => {
                 let (files, log) = p.shapes.shapeout(&p.canvas.lat, file, *reset);

@@ -58,8 +58,24 @@ use crate::io::vtk::{write_surface, VtkArray, VtkData};
 /// Points a new vertex of a shape is compared with: the last 1000 the shape created.
 pub const MERGE_WINDOW: usize = 1000;
 
-/// Sides of the polygons GenCase approximates cylinders and spheres with.
+/// Sides of the polygons GenCase approximates cylinders and spheres with, unless
+/// `setdpctes` says otherwise.
 pub const ROUND_SIDES: usize = 24;
+
+/// Sides of the exported spheres (meridians and bands) and cylinders (`setdpctes
+/// ctespherenumsides / ctecylindernumsides`; GenCase v5.4, probe `setdpctes`: 8 sides give a
+/// sphere of 64 shapes and 58 points, 4 give 16 and 14, a cylinder of 5 sides 15 shapes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RoundSides {
+    pub sphere: usize,
+    pub cylinder: usize,
+}
+
+impl Default for RoundSides {
+    fn default() -> Self {
+        RoundSides { sphere: ROUND_SIDES, cylinder: ROUND_SIDES }
+    }
+}
 
 /// What `setshapemode` asks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -140,6 +156,10 @@ pub struct ShapeRecord {
     /// `setnormalinvert`: GenCase v5.4 records every shape drawn meanwhile with its vertex
     /// order reversed (all ten kinds of shape of a probe case, boxes to triangles).
     pub invert: bool,
+    pub sides: RoundSides,
+    /// `dpctessave`'s copy, which `dpctesload` restores (probe `setdpctes`: 4 sides saved,
+    /// 8 set, a sphere of 8, load, a sphere of 4).
+    pub saved_sides: RoundSides,
     pub shapes: Vec<Outline>,
 }
 
@@ -149,8 +169,8 @@ impl ShapeRecord {
         if !self.mode.records(sel) {
             return Ok(());
         }
-        let mut polys = outline(lat, mat, shape).map_err(|e| CaseError::bad(at.clone(), e))?;
-        let mut dp_polys = dp_outline(lat, mat, shape);
+        let mut polys = outline_with(lat, mat, shape, self.sides).map_err(|e| CaseError::bad(at.clone(), e))?;
+        let mut dp_polys = dp_outline(lat, mat, shape, self.sides);
         if self.invert {
             polys.iter_mut().chain(dp_polys.iter_mut().flatten()).for_each(|v| v.reverse());
         }
@@ -279,7 +299,7 @@ pub fn write(path: &Path, m: &Mesh) -> anyhow::Result<()> {
 /// and its radius rounded to whole dp, as for the particles (`round`), and does not snap
 /// the vertices (51_RZFlowCylinder3D: a cylinder of radius 3.75 dp keeps its 50 points in
 /// `_Dp.vtk`, where snapping them would merge four).
-fn dp_outline(lat: &Lattice, mat: &MatrixState, shape: &Shape) -> Option<Vec<Vec<DVec3>>> {
+fn dp_outline(lat: &Lattice, mat: &MatrixState, shape: &Shape, sides: RoundSides) -> Option<Vec<Vec<DVec3>>> {
     let dp = lat.dp;
     let snap = |w: DVec3| {
         let k = [lat.snap(0, w.x), lat.snap(1, w.y), lat.snap(2, w.z)];
@@ -290,12 +310,12 @@ fn dp_outline(lat: &Lattice, mat: &MatrixState, shape: &Shape) -> Option<Vec<Vec
             let (a, b) = (snap(mat.point(*p1)), snap(mat.point(*p2)));
             let r = super::round::radius_units(lat, mat, *radius, *p2 - *p1) * dp;
             let u = (b - a).normalize_or_zero();
-            Some(layer_list(layers).iter().flat_map(|&v| cylinder(a - u * (v * dp), b + u * (v * dp), r + v * dp, *mask)).collect())
+            Some(layer_list(layers).iter().flat_map(|&v| cylinder(a - u * (v * dp), b + u * (v * dp), r + v * dp, *mask, sides.cylinder)).collect())
         }
         Shape::Sphere { centre, radius, layers } => {
             let c = snap(mat.point(*centre));
             let r = super::round::radius_units(lat, mat, *radius, DVec3::Z) * dp;
-            Some(layer_list(layers).iter().flat_map(|&v| sphere(c, r + v * dp)).collect())
+            Some(layer_list(layers).iter().flat_map(|&v| sphere(c, r + v * dp, sides.sphere)).collect())
         }
         _ => None,
     }
@@ -342,14 +362,13 @@ fn frame(u: DVec3) -> (DVec3, DVec3) {
 
 /// The polygons of a cylinder from `a` to `b` (shape coordinates), per GenCase's mask (1 =
 /// cover at `a`, 2 = cover at `b`, 3 = tube, as in `round`).
-fn cylinder(a: DVec3, b: DVec3, r: f64, mask: u32) -> Vec<Vec<DVec3>> {
+fn cylinder(a: DVec3, b: DVec3, r: f64, mask: u32, n: usize) -> Vec<Vec<DVec3>> {
     let e = b - a;
     if !(e.length_squared() > 0.0) || !r.is_finite() || r < 0.0 {
         return Vec::new();
     }
     let u = e.normalize();
     let (e1, e2) = frame(u);
-    let n = ROUND_SIDES;
     let ring = |c: DVec3| -> Vec<DVec3> {
         (0..n)
             .map(|k| {
@@ -380,11 +399,10 @@ fn cylinder(a: DVec3, b: DVec3, r: f64, mask: u32) -> Vec<Vec<DVec3>> {
 }
 
 /// A sphere of `n` meridians and `n` bands (triangles at the poles).
-fn sphere(c: DVec3, r: f64) -> Vec<Vec<DVec3>> {
+fn sphere(c: DVec3, r: f64, n: usize) -> Vec<Vec<DVec3>> {
     if !r.is_finite() || r < 0.0 {
         return Vec::new();
     }
-    let n = ROUND_SIDES;
     let pt = |band: usize, k: usize| -> DVec3 {
         let phi = std::f64::consts::PI * band as f64 / n as f64;
         let t = std::f64::consts::TAU * k as f64 / n as f64;
@@ -404,8 +422,13 @@ fn sphere(c: DVec3, r: f64) -> Vec<Vec<DVec3>> {
 }
 
 /// The polygons GenCase exports for a shape, in world coordinates (through the current
-/// matrix; mesh files through their own transforms first).
+/// matrix; mesh files through their own transforms first), with the default round sides.
 pub fn outline(lat: &Lattice, mat: &MatrixState, shape: &Shape) -> Result<Vec<Vec<DVec3>>, String> {
+    outline_with(lat, mat, shape, RoundSides::default())
+}
+
+/// [`outline`] with spheres and cylinders of `sides`.
+pub fn outline_with(lat: &Lattice, mat: &MatrixState, shape: &Shape, sides: RoundSides) -> Result<Vec<Vec<DVec3>>, String> {
     let dp = lat.dp;
     let local: Vec<Vec<DVec3>> = match shape {
         Shape::Box { fill, min, size, layers } => {
@@ -446,9 +469,9 @@ pub fn outline(lat: &Lattice, mat: &MatrixState, shape: &Shape) -> Result<Vec<Ve
         }
         Shape::Cylinder { p1, p2, radius, mask, layers } => {
             let u = (*p2 - *p1).normalize_or_zero();
-            layer_list(layers).iter().flat_map(|&v| cylinder(*p1 - u * (v * dp), *p2 + u * (v * dp), radius + v * dp, *mask)).collect()
+            layer_list(layers).iter().flat_map(|&v| cylinder(*p1 - u * (v * dp), *p2 + u * (v * dp), radius + v * dp, *mask, sides.cylinder)).collect()
         }
-        Shape::Sphere { centre, radius, layers } => layer_list(layers).iter().flat_map(|&v| sphere(*centre, radius + v * dp)).collect(),
+        Shape::Sphere { centre, radius, layers } => layer_list(layers).iter().flat_map(|&v| sphere(*centre, radius + v * dp, sides.sphere)).collect(),
         Shape::FileMesh { path, format, transforms, .. } => {
             let polys = match format {
                 MeshFormat::Stl => super::stl::read_stl(path)?.iter().map(|t| t.to_vec()).collect(),
