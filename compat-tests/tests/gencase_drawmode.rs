@@ -42,3 +42,21 @@ fn box_draw_modes_match_gencase() {
     assert!(text.contains("draw mode Solid in 3D") && text.contains("drawbox"), "the refusal names the command and the mode: {text}");
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// Spheres and cylinders in draw modes solid, full and face, 2D and 3D, against the real
+/// GenCase (gencase_probes/round_solid: R = 4 dp; solid is the lattice points within R).
+#[test]
+fn round_shapes_draw_modes_match_gencase() {
+    let dir = data().join("round_solid");
+    for name in ["S3solid", "C3solid", "S2solid", "C2solid", "S3full", "S3face"] {
+        let g = rsph::gencase::generate(&rsph::case::Case::load(&dir.join(format!("{name}_Def.xml"))).unwrap()).unwrap();
+        let theirs = PartData::read(dir.join(format!("{name}.bi4"))).unwrap();
+        let key = |p: [f64; 3]| ((p[0] * 1e9).round() as i64, (p[1] * 1e9).round() as i64, (p[2] * 1e9).round() as i64);
+        let mut ours: Vec<_> = g.particles.pos.iter().map(|&p| key(p)).collect();
+        let mut want: Vec<_> = theirs.pos.iter().map(|&p| key(p)).collect();
+        ours.sort();
+        want.sort();
+        println!("{name}: rsph {} points, GenCase {}", ours.len(), want.len());
+        assert_eq!(ours, want, "{name}: rsph's points are GenCase's");
+    }
+}

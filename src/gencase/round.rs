@@ -10,6 +10,11 @@
 //!   end plane (36_DEMBowling's 2D disk of R = 25: 25.554 in, 25.612 out);
 //! - `full` is everything within R + 0.6 between the end planes; a shape with masked parts is
 //!   open and draws only its remaining surfaces (as prisms do);
+//! - `solid` is everything within R itself, ends included: a sphere of R = 4 dp gives the
+//!   257 lattice points of that ball in 3D and 49 in 2D, a cylinder of R = 4 and length 6 its 7
+//!   slices of 49 (probes compat-tests/data/gencase_probes/round_solid: the real GenCase's
+//!   S3solid, C3solid, S2solid, C2solid; rsph had the full shape less its surface shell, 171,
+//!   185 and 37);
 //! - `<layers vdp="...">`: layer v is the shape grown by v dp (radius R + v and, for a
 //!   cylinder, each end moved out by v): 25's cylinder with layers 0,1 has covers on two
 //!   consecutive planes at each end.
@@ -93,7 +98,7 @@ pub fn cylinder(
                     let past = if s < 0.0 { -s } else if s > len { s - len } else { 0.0 };
                     let hit = match mode {
                         DrawMode::Full if closed => past <= t + 1e-9 && d <= rr + t + 1e-9,
-                        DrawMode::Solid => closed && s > t && s < len - t && d < rr - t,
+                        DrawMode::Solid => closed && s >= -1e-9 && s <= len + 1e-9 && d <= rr + 1e-9,
                         DrawMode::Wire => {
                             let ring = (d - rr).abs() <= t + 1e-9;
                             ring && ((cover1 && s.abs() <= t + 1e-9) || (cover2 && (s - len).abs() <= t + 1e-9))
@@ -137,7 +142,7 @@ pub fn sphere(lat: &Lattice, mat: &MatrixState, mode: DrawMode, c: DVec3, r: f64
                     let d = (DVec3::new(kx as f64, ky as f64, kz as f64) - c0).length();
                     let hit = match mode {
                         DrawMode::Full => d <= rr + t + 1e-9,
-                        DrawMode::Solid => d < rr - t,
+                        DrawMode::Solid => d <= rr + 1e-9,
                         DrawMode::Face | DrawMode::Wire => (d - rr).abs() <= t + 1e-9,
                     };
                     if hit {
