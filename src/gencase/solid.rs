@@ -143,6 +143,13 @@ pub fn enclosed(lat: &Lattice, surf: &[usize]) -> Vec<usize> {
             hi[a] = hi[a].max(k[a] as i64 + 1);
         }
     }
+    // In 2D the flood stays in the lattice's one y plane: grown to the planes either side it
+    // went round every outline through them and filled nothing (v50/v52 chrono
+    // CaseCurrentWheel: the wheel's 356 outline points without the 1,915 GenCase fills inside).
+    if lat.data2d {
+        lo[1] += 1;
+        hi[1] -= 1;
+    }
     let n = [(hi[0] - lo[0] + 1) as usize, (hi[1] - lo[1] + 1) as usize, (hi[2] - lo[2] + 1) as usize];
     let local = |k: [i64; 3]| ((k[2] - lo[2]) as usize * n[1] + (k[1] - lo[1]) as usize) * n[0] + (k[0] - lo[0]) as usize;
     // 0 open, 1 surface, 2 reached from outside.
@@ -155,9 +162,8 @@ pub fn enclosed(lat: &Lattice, surf: &[usize]) -> Vec<usize> {
     for z in lo[2]..=hi[2] {
         for y in lo[1]..=hi[1] {
             for x in lo[0]..=hi[0] {
-                let border = x == lo[0] || x == hi[0] || y == lo[1] || y == hi[1] || z == lo[2] || z == hi[2];
-                // In 2D the single y plane is the whole box: only x and z borders are open.
-                let border = if lat.data2d { x == lo[0] || x == hi[0] || z == lo[2] || z == hi[2] } else { border };
+                // In 2D the one y plane is the whole box: only x and z borders are open.
+                let border = x == lo[0] || x == hi[0] || z == lo[2] || z == hi[2] || (!lat.data2d && (y == lo[1] || y == hi[1]));
                 let i = local([x, y, z]);
                 if border && st[i] == 0 {
                     st[i] = 2;
