@@ -16,9 +16,11 @@
 //! - extrusion layers offset the polyline by `v*dp` along `d x e` (d the segment direction,
 //!   e the extrusion direction: `-1` goes below 48's beach), mitred at the inner vertices
 //!   (the two offset lines meet): 48's 1659 tank particles are GenCase's bit for bit;
-//! - a later free particle at the position of an earlier one replaces it, whatever the mk
-//!   (30: the fluid's x = 0.2 column goes to the gate drawn after it, trunk k's top row to
-//!   trunk k+1; 48: the shared vertices of segments and layers appear once);
+//! - a later free particle closer than 0.75 dp to an earlier one removes it, whatever the
+//!   mk, even when the later one is removed in turn (30: the fluid's x = 0.2 column goes to
+//!   the gate drawn after it, trunk k's top row to trunk k+1; 48: the shared vertices of
+//!   segments and layers appear once; free_round probes: rings 0.7333 dp apart keep only the
+//!   last, 0.75 dp apart all stay, and of two tubes 0.2 dp apart the later one stays);
 //! - the shape is also drawn on the lattice as usual, so that later fills stop at it (48's
 //!   void fill of water stops at the free-drawn beach: 6353 fluid particles, GenCase's), and
 //!   those lattice cells are not particles themselves (see [`super::lattice::Canvas::free`]);
@@ -32,16 +34,21 @@
 //!
 //! Boxes in 3D, and rotated ones, follow the same per-edge rule in the box's own frame (no
 //! GenCase positions exist for them in the corpus: 23 is one of the cases GenCase stalled on).
-//! The rest is refused naming the shape: closed or non-y extrusions, 3D extrusions, cylinders
-//! (40, 44: counts only, not matched), spheres and every other shape.
+//! Cylinders and spheres are [`super::free_round`]'s (probed on single shapes; translations
+//! only, no sphere layers, nothing reaching past the last lattice points). Their lattice
+//! cells are those within 0.75 dp of the shape in modes full and solid, within 0.6 dp of its
+//! surfaces in face ([`round_cells`]).
+//! The rest is refused naming the shape: closed or non-y extrusions, 3D extrusions and
+//! every other shape.
 
 use std::collections::HashMap;
 
 use glam::DVec3;
 
+use super::free_round;
 use super::lattice::{Canvas, CellMk, Lattice};
 use super::transform::MatrixState;
-use crate::case::commands::{BoxFill, Shape};
+use crate::case::commands::{BoxFill, DrawMode, Shape};
 use crate::case::{CaseError, Loc, MkSel};
 
 fn refuse(at: &Loc, what: &str) -> CaseError {
@@ -90,8 +97,11 @@ fn edge(a: [f64; 2], b: [f64; 2], n: usize, out: &mut Vec<[f64; 2]>) {
 }
 
 /// The free particles of a shape, or the refusal naming it.
-pub fn draw(lat: &Lattice, mat: &MatrixState, shape: &Shape, at: &Loc) -> Result<Vec<DVec3>, CaseError> {
+pub fn draw(lat: &Lattice, mat: &MatrixState, mode: DrawMode, shape: &Shape, at: &Loc) -> Result<Vec<DVec3>, CaseError> {
     let name = shape_name(shape);
+    if let Shape::Cylinder { .. } | Shape::Sphere { .. } = shape {
+        return round(lat, mat, mode, shape, at);
+    }
     if let Shape::Box { fill, min, size, layers } = shape {
         let max = *min + *size;
         let grown: Vec<(DVec3, DVec3)> = if layers.is_empty() {
@@ -137,6 +147,101 @@ pub fn draw(lat: &Lattice, mat: &MatrixState, shape: &Shape, at: &Loc) -> Result
     }
     let y = lat.origin.y;
     Ok(xz.into_iter().map(|[x, z]| DVec3::new(x, y, z)).collect())
+}
+
+/// A cylinder or a sphere ([`free_round`]), with what it does not reproduce refused.
+fn round(lat: &Lattice, mat: &MatrixState, mode: DrawMode, shape: &Shape, at: &Loc) -> Result<Vec<DVec3>, CaseError> {
+    let name = shape_name(shape);
+    let m = mat.current;
+    let linear = [m.x_axis.truncate(), m.y_axis.truncate(), m.z_axis.truncate()];
+    if linear != [DVec3::X, DVec3::Y, DVec3::Z] {
+        // Whether GenCase picks the ring's reference direction before or after the matrix
+        // was not probed.
+        return Err(refuse(at, &format!("{name} under a rotation or scale (only translations were probed)")));
+    }
+    if mode == DrawMode::Wire {
+        return Err(refuse(at, &format!("{name} in draw mode wire")));
+    }
+    let dp = lat.dp;
+    let mut pts = Vec::new();
+    match shape {
+        Shape::Cylinder { p1, p2, radius, mask, layers } => {
+            // rsph keeps mask faces as bits 1 << face; GenCase reads a cylinder's mask as
+            // one number whose bits 1, 2, 4 drop the lid at p1, the lid at p2, the tube.
+            if mask.count_ones() > 1 {
+                return Err(refuse(at, "drawcylinder with a mask of several faces"));
+            }
+            let number = if *mask == 0 { 0 } else { mask.trailing_zeros() };
+            let (a, b) = (mat.point(*p1), mat.point(*p2));
+            if lat.data2d && (a.x != b.x || a.z != b.z) {
+                return Err(refuse(at, "a 2D drawcylinder whose axis is not along y"));
+            }
+            free_round::cylinder(a, b, *radius, number, layers, mode, dp, &mut pts);
+        }
+        Shape::Sphere { centre, radius, layers } => {
+            if lat.data2d {
+                return Err(refuse(at, "drawsphere in 2D"));
+            }
+            if !layers.is_empty() {
+                return Err(refuse(at, "drawsphere with <layers> (not probed)"));
+            }
+            free_round::sphere(mat.point(*centre), *radius, layers, mode, dp, &mut pts);
+        }
+        _ => unreachable!("round() is called for cylinders and spheres"),
+    }
+    if lat.data2d {
+        // GenCase keeps the points on the 2D plane only (a 2D cylinder from y = 0.1 to 1.1
+        // at dp 0.5 has none, one from -0.5 to 0.5 its tube ring at y = 0).
+        let y = lat.origin.y;
+        if pts.iter().any(|p| (p.y - y).abs() > 1e-9 * dp && (p.y - y).abs() < 1e-3 * dp) {
+            return Err(refuse(at, &format!("{name} with points a rounding error off the 2D plane (GenCase's test there is not known)")));
+        }
+        pts.retain(|p| (p.y - y).abs() <= 1e-9 * dp);
+        for p in &mut pts {
+            p.y = y;
+        }
+    }
+    // GenCase drops some free particles past the last lattice points (a ring reaching to
+    // within 0.4 dp of pointmax lost points there, not monotonically in the height): that
+    // rule is not known, so points beyond the lattice are refused.
+    let last = |a: usize| lat.origin[a] + (lat.n[a].max(1) - 1) as f64 * dp;
+    let axes: &[usize] = if lat.data2d { &[0, 2] } else { &[0, 1, 2] };
+    if pts.iter().any(|p| axes.iter().any(|&a| p[a] < lat.origin[a] - 1e-9 * dp || p[a] > last(a) + 1e-9 * dp)) {
+        return Err(refuse(at, &format!("{name} reaching past the domain's last lattice points (GenCase drops some free particles there by a rule not found)")));
+    }
+    Ok(pts)
+}
+
+/// The lattice cells a free cylinder or sphere takes (None for other shapes): in modes full
+/// and solid those closer than 0.75 dp to the shape, in face those within 0.6 dp of its
+/// surfaces. They stop fills and are not particles, so GenCase's lattice particles there go.
+/// Read from probe free_round/fl1 (a 2D fluid box under a free full disk of radius 19.5 dp
+/// at dp 0.1 loses every cell within 20.2485 dp of the centre, 22 of them 0.75-0.90 dp from
+/// the nearest free particle, and keeps all from 20.396 dp out) and from broad case
+/// CaseImpellersNN (face, layers 0,-1,-2: the void fills inside keep the cells 0.673 dp
+/// inside the innermost tube, 38488 + 38462 + 30678 fluid particles as GenCase's).
+pub fn round_cells(lat: &Lattice, mat: &MatrixState, mode: DrawMode, shape: &Shape) -> Option<Vec<usize>> {
+    let dist: Box<dyn Fn(DVec3) -> f64> = match shape {
+        Shape::Cylinder { p1, p2, radius, mask, layers } => {
+            let number = if *mask == 0 { 0 } else { mask.trailing_zeros() };
+            let (a, b, r, layers) = (mat.point(*p1), mat.point(*p2), *radius, layers.clone());
+            Box::new(move |q| free_round::cylinder_distance(q, a, b, r, number, &layers, mode, lat.dp))
+        }
+        Shape::Sphere { centre, radius, .. } => {
+            let (c, r) = (mat.point(*centre), *radius);
+            Box::new(move |q| free_round::sphere_distance(q, c, r, mode))
+        }
+        _ => return None,
+    };
+    let reach = if mode == DrawMode::Face { (super::raster::FACE_TOL + 1e-9) * lat.dp } else { 0.75 * lat.dp };
+    let mut out = Vec::new();
+    for idx in 0..lat.len() {
+        let q = lat.pos(lat.coords(idx));
+        if dist(q) < reach {
+            out.push(idx);
+        }
+    }
+    Some(out)
 }
 
 /// A 2D box (solid or its bottom, top, left and right edges) through the matrix.
@@ -237,9 +342,11 @@ pub fn add(canvas: &mut Canvas, sel: MkSel, pts: &[DVec3], at: &Loc) -> Result<(
         MkSel::Fluid(m) => CellMk::Fluid(m),
         MkSel::Void => return Err(refuse(at, "a void shape")),
     };
-    // "Same position": within 1e-6 dp (the coincident points of the corpus differ by an ulp
-    // at most; distinct ones are at least 0.8 dp apart).
-    let tol = 1e-6 * canvas.lat.dp;
+    // GenCase's "Removing overlaped free-particles": a particle closer than 0.75 dp to a
+    // later one goes, even when that one goes too (free_round probes: rings 0.7333 dp apart
+    // lose all but the last, 0.75 dp apart all stay; the corpus's coincident points are the
+    // case of distance 0; its distinct ones are at least 0.8 dp apart).
+    let tol = 0.75 * canvas.lat.dp;
     let key = |p: DVec3| [(p.x / tol).round() as i64, (p.y / tol).round() as i64, (p.z / tol).round() as i64];
     let mut at_key: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
     for (i, f) in canvas.free.iter().enumerate() {
@@ -255,7 +362,7 @@ pub fn add(canvas: &mut Canvas, sel: MkSel, pts: &[DVec3], at: &Loc) -> Result<(
                     if let Some(v) = at_key.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
                         for &i in v {
                             let q = if i < n0 { canvas.free[i].0 } else { pts[i - n0] };
-                            if (q - p).length() <= tol {
+                            if (q - p).length() < tol {
                                 dead[i] = true;
                             }
                         }
@@ -314,7 +421,7 @@ mod tests {
         mat.apply(&crate::case::commands::Transform::Rotate { ang: -32.0, axis: DVec3::Y }).unwrap();
         let solid = BoxFill { solid: true, ..Default::default() };
         let shape = Shape::Box { fill: solid, min: DVec3::new(0.0, -0.05, 0.0), size: DVec3::new(2.0 * dp, 0.1, 0.7), layers: vec![] };
-        let pts = draw(&lat, &mat, &shape, &Loc::default()).unwrap();
+        let pts = draw(&lat, &mat, DrawMode::Full, &shape, &Loc::default()).unwrap();
         assert_eq!(pts.len(), 3 * 51 * 351);
         // Neighbours along the box's long edge stay dp apart (0.7 is exactly 350 dp).
         assert!(((pts[1] - pts[0]).length() - dp).abs() < 1e-12, "{}", (pts[1] - pts[0]).length());
@@ -323,7 +430,7 @@ mod tests {
         // Faces only: front|back of a 3 x 3 x 3-point box is two 3 x 3 sheets.
         let faces = BoxFill { front: true, back: true, ..Default::default() };
         let shape = Shape::Box { fill: faces, min: DVec3::ZERO, size: DVec3::splat(2.0 * dp), layers: vec![] };
-        let pts = draw(&lat, &MatrixState::default(), &shape, &Loc::default()).unwrap();
+        let pts = draw(&lat, &MatrixState::default(), DrawMode::Full, &shape, &Loc::default()).unwrap();
         assert_eq!(pts.len(), 18);
         assert!(pts.iter().all(|p| p.y == 0.0 || (p.y - 2.0 * dp).abs() < 1e-15));
     }

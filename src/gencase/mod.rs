@@ -6,6 +6,7 @@ pub mod boxes;
 pub mod collect;
 pub mod fill;
 pub mod floats;
+pub mod free_round;
 pub mod freedraw;
 pub mod lattice;
 pub mod line;
@@ -238,9 +239,12 @@ pub fn generate_with(case: &Case, budget: &Budget) -> Result<Generated, CaseErro
                     continue;
                 }
                 if p.free_draw {
-                    let pts = freedraw::draw(&p.canvas.lat, &p.mat, shape, &cmd.at)?;
+                    let pts = freedraw::draw(&p.canvas.lat, &p.mat, p.mode, shape, &cmd.at)?;
                     // Drawn on the lattice too, so that fills stop at it (freedraw.rs).
-                    let cells = rasterise(&p, shape, &cmd.at)?;
+                    let cells = match freedraw::round_cells(&p.canvas.lat, &p.mat, p.mode, shape) {
+                        Some(cells) => cells,
+                        None => rasterise(&p, shape, &cmd.at)?,
+                    };
                     let code = p.canvas.code_free(p.sel);
                     for &c in &cells {
                         p.canvas.cells[c] = code;

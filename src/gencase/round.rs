@@ -14,9 +14,9 @@
 //!   cylinder, each end moved out by v): 25's cylinder with layers 0,1 has covers on two
 //!   consecutive planes at each end.
 //!
-//! Cylinder masks number the parts as 1 = cover at the first point, 2 = cover at the second
-//! point, 3 = tube (the order of GenCase's template; the corpus only masks cover 1, whose
-//! counts do not tell the two covers apart).
+//! A cylinder's mask is a number whose bits 1, 2 and 4 leave out the cover at the first
+//! point, the cover at the second point and the tube (probes free_round/lm*; the corpus only
+//! masks cover 1).
 
 use glam::DVec3;
 
@@ -64,9 +64,12 @@ pub fn cylinder(
     }
     let u = if len0 > 0.0 { e / len0 } else { DVec3::Y };
     let r0 = radius_units(lat, mat, r, p2 - p1);
-    let cover1 = mask & (1 << 1) == 0;
-    let cover2 = mask & (1 << 2) == 0;
-    let tube = mask & (1 << 3) == 0;
+    // The mask is one number (bits 1, 2, 4: lid at p1, lid at p2, tube), which the case
+    // reader keeps as the bit 1 << number (probes lm*: at dp 0.1 a face cylinder of radius
+    // 0.5 and length 1 has 518 points, 457 with mask 1 or 2, 150 with mask 4, 518 with 8).
+    let number = (0..32).filter(|v| mask & (1 << v) != 0).fold(0, |a, v| a | v);
+    let (no1, no2, no_tube) = super::free_round::masked_parts(number);
+    let (cover1, cover2, tube) = (!no1, !no2, !no_tube);
     let closed = cover1 && cover2 && tube;
     let t = FACE_TOL;
     for v in layer_list(layers) {
