@@ -221,24 +221,37 @@ fn round(lat: &Lattice, mat: &MatrixState, mode: DrawMode, shape: &Shape, at: &L
 /// CaseImpellersNN (face, layers 0,-1,-2: the void fills inside keep the cells 0.673 dp
 /// inside the innermost tube, 38488 + 38462 + 30678 fluid particles as GenCase's).
 pub fn round_cells(lat: &Lattice, mat: &MatrixState, mode: DrawMode, shape: &Shape) -> Option<Vec<usize>> {
-    let dist: Box<dyn Fn(DVec3) -> f64> = match shape {
+    let dp = lat.dp;
+    // The distance to the shape, and a box holding every point within reach of it.
+    let (dist, lo, hi): (Box<dyn Fn(DVec3) -> f64>, DVec3, DVec3) = match shape {
         Shape::Cylinder { p1, p2, radius, mask, layers } => {
             let number = if *mask == 0 { 0 } else { mask.trailing_zeros() };
             let (a, b, r, layers) = (mat.point(*p1), mat.point(*p2), *radius, layers.clone());
-            Box::new(move |q| free_round::cylinder_distance(q, a, b, r, number, &layers, mode, lat.dp))
+            let grow = layers.iter().fold(0.0f64, |m, &v| m.max(v)) * dp;
+            let pad = DVec3::splat(r.abs() + grow + 2.0 * dp);
+            (Box::new(move |q| free_round::cylinder_distance(q, a, b, r, number, &layers, mode, dp)), a.min(b) - pad, a.max(b) + pad)
         }
         Shape::Sphere { centre, radius, .. } => {
             let (c, r) = (mat.point(*centre), *radius);
-            Box::new(move |q| free_round::sphere_distance(q, c, r, mode))
+            let pad = DVec3::splat(r.abs() + 2.0 * dp);
+            (Box::new(move |q| free_round::sphere_distance(q, c, r, mode)), c - pad, c + pad)
         }
         _ => return None,
     };
-    let reach = if mode == DrawMode::Face { (super::raster::FACE_TOL + 1e-9) * lat.dp } else { 0.75 * lat.dp };
+    let reach = if mode == DrawMode::Face { (super::raster::FACE_TOL + 1e-9) * dp } else { 0.75 * dp };
+    let range = |a: usize| {
+        let k0 = ((lo[a] - lat.origin[a]) / dp).floor().max(0.0) as usize;
+        let k1 = (((hi[a] - lat.origin[a]) / dp).ceil().max(-1.0) + 1.0) as usize;
+        k0..k1.min(lat.n[a])
+    };
     let mut out = Vec::new();
-    for idx in 0..lat.len() {
-        let q = lat.pos(lat.coords(idx));
-        if dist(q) < reach {
-            out.push(idx);
+    for k in range(2) {
+        for j in range(1) {
+            for i in range(0) {
+                if dist(lat.pos([i, j, k])) < reach {
+                    out.push(lat.index(i, j, k));
+                }
+            }
         }
     }
     Some(out)
