@@ -11,11 +11,11 @@ use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching: a regression below this many exact matches fails.
 /// Raise it as shapes are added (the issue asks 30 of 35 or better). 30 since GenCase's automatic
-/// depth rule (collect.rs Depth) gave one more case its B; before that 29, since
+/// depth rule (collect.rs Depth) gave one more case its B, 31 with free-drawn cylinders (44); before that 29, since
 /// the mDBC normals are compared too: 30_ChronoFlexibleObstacle's particles match but its
 /// normals come from its `hdp` surface, which has 6 shapes fewer than GenCase's (the known
 /// shapeout mismatch, `src/gencase/shapes.rs`), so 463 of its 10,751 normals differ.
-const MIN_MATCHING: usize = 30;
+const MIN_MATCHING: usize = 31;
 
 enum Outcome {
     Match,
