@@ -16,19 +16,15 @@ fn class_ok(c: &Canvas, code: u16, modes: FillModes) -> bool {
 }
 
 /// Cells reached from `seed` through cells of the allowed classes (face neighbours only),
-/// inside `bounds` when given. The seed and bounds follow the current transform.
+/// inside `bounds` ([`near_box_range`]) when given. The seed and bounds follow the current
+/// transform.
 pub fn flood(c: &Canvas, mat: &MatrixState, seed: DVec3, modes: FillModes, bounds: Option<(DVec3, DVec3)>, full: bool) -> Vec<usize> {
     let lat = &c.lat;
     let range = match bounds {
-        Some((lo, hi)) => {
-            let (a, b) = (mat.point(lo), mat.point(hi));
-            let (lo, hi) = (a.min(b), a.max(b));
-            let range = |ax: usize| if full { lat.range_inside(ax, lo[ax], hi[ax]) } else { lat.range_half_open(ax, lo[ax], hi[ax]) };
-            match (0..3).map(range).collect::<Option<Vec<_>>>() {
-                Some(r) => [r[0], r[1], r[2]],
-                None => return Vec::new(),
-            }
-        }
+        Some((lo, hi)) => match near_box_range(lat, mat, lo, hi, full) {
+            Some(r) => r,
+            None => return Vec::new(),
+        },
         None => [(0, lat.n[0] - 1), (0, lat.n[1] - 1), (0, lat.n[2] - 1)],
     };
     let Some(s) = lat.nearest(mat.point(seed)) else { return Vec::new() };
@@ -116,7 +112,9 @@ pub fn near_cells(c: &Canvas, target: CellClass, border: CellClass, range: Optio
 /// box 8..12 paints x = 9..11, 8.5..11.5 paints 10..11, 8.4..11.4 paints 9..10; with mode
 /// full 8..12 paints 8..12 and 8.4..11.4 paints 8..11; a box reaching past the domain
 /// paints the domain's edge cells, and in mode full a target on the box's plane counts a
-/// border cell outside the box. `None` when no cell is left.
+/// border cell outside the box. A `fillbox`'s box is the same (probes `fillbox`: a void fill
+/// of the box 0..1 at dp 0.1 takes 9 x 9 points, 11 x 11 in mode full). `None` when no cell
+/// is left.
 pub fn near_box_range(lat: &Lattice, mat: &MatrixState, lo: DVec3, hi: DVec3, full: bool) -> Option<[(usize, usize); 3]> {
     let (a, b) = (mat.point(lo), mat.point(hi));
     let (lo, hi) = (a.min(b), a.max(b));
@@ -184,9 +182,13 @@ mod tests {
         assert_eq!(inner.len(), 9);
         let outer = flood(&c, &MatrixState::default(), DVec3::new(0.0, 0.0, 0.0), modes, None, false);
         assert_eq!(outer.len(), 100 - 25);
-        // The fill box is half open: [0, 2) holds cells 0 and 1 on each axis.
-        let boxed = flood(&c, &MatrixState::default(), DVec3::new(0.0, 0.0, 0.0), modes, Some((DVec3::new(0.0, -1.0, 0.0), DVec3::new(2.0, 1.0, 2.0))), false);
-        assert_eq!(boxed.len(), 4);
+        // The fill box keeps the points strictly between its snapped bounds: [0, 3] holds
+        // cells 1 and 2 on each axis, less the wall cell (2, 2); in mode full the bounds too:
+        // [0, 2] holds 0..=2, less the same wall cell.
+        let bx = |lo: f64, hi: f64| Some((DVec3::new(lo, -1.0, lo), DVec3::new(hi, 1.0, hi)));
+        assert_eq!(flood(&c, &MatrixState::default(), DVec3::new(1.0, 0.0, 1.0), modes, bx(0.0, 3.0), false).len(), 3);
+        assert!(flood(&c, &MatrixState::default(), DVec3::ZERO, modes, bx(0.0, 3.0), false).is_empty(), "seed on the box's bound");
+        assert_eq!(flood(&c, &MatrixState::default(), DVec3::ZERO, modes, bx(0.0, 2.0), true).len(), 8);
     }
 
     #[test]

@@ -116,18 +116,6 @@ impl Lattice {
         self.clip(axis, a, b)
     }
 
-    /// Cells with coordinate in `[lo, hi)`: the bounding box of `fillbox` (corpus 45: five
-    /// fills of 0.19 m side by side at dp 0.005 each take 36 or 37 columns, the shared bound
-    /// going to the box above it).
-    pub fn range_half_open(&self, axis: usize, lo: f64, hi: f64) -> Option<(usize, usize)> {
-        let (a, b) = (self.snap(axis, lo), self.snap(axis, hi) - 1.0);
-        if self.data2d && axis == 1 {
-            // 2D: y in [-1, 1] at dp 4 snaps to [0, 0) and fills nothing (spec's quirk).
-            return (a <= 0.0 && 0.0 <= b).then_some((0, 0));
-        }
-        self.clip(axis, a, b)
-    }
-
     fn clip(&self, axis: usize, a: f64, b: f64) -> Option<(usize, usize)> {
         let top = self.n[axis] as f64 - 1.0;
         let (a, b) = (a.max(0.0), b.min(top));
