@@ -60,3 +60,24 @@ fn round_shapes_draw_modes_match_gencase() {
         assert_eq!(ours, want, "{name}: rsph's points are GenCase's");
     }
 }
+
+/// A closed mesh with `autofill`, drawn in modes full, solid and face, 2D (AF*) and 3D (AG*),
+/// against the real GenCase (gencase_probes/autofill: a hexagonal prism; GenCase gives the
+/// surface and its inside in every mode, 111 points in 2D and 2,331 in 3D).
+#[test]
+fn mesh_autofill_ignores_draw_mode() {
+    let dir = data().join("autofill");
+    let key = |p: [f64; 3]| ((p[0] * 1e9).round() as i64, (p[1] * 1e9).round() as i64, (p[2] * 1e9).round() as i64);
+    for (name, reference) in [("AFfull", "AFfull"), ("AFsolid", "AFsolid"), ("AFface", "AFface"), ("AGfull", "AGfull"), ("AGsolid", "AGfull"), ("AGface", "AGfull")] {
+        let g = rsph::gencase::generate(&rsph::case::Case::load(&dir.join(format!("{name}_Def.xml"))).unwrap()).unwrap();
+        let theirs = PartData::read(dir.join(format!("{reference}.bi4"))).unwrap();
+        let log = std::fs::read_to_string(dir.join(format!("{name}.out"))).unwrap();
+        assert!(log.contains(&format!("Total particles: {}", if theirs.npok() > 999 { format!("{},{:03}", theirs.npok() / 1000, theirs.npok() % 1000) } else { theirs.npok().to_string() })), "{name}: GenCase's count is {reference}'s");
+        let mut ours: Vec<_> = g.particles.pos.iter().map(|&p| key(p)).collect();
+        let mut want: Vec<_> = theirs.pos.iter().map(|&p| key(p)).collect();
+        ours.sort();
+        want.sort();
+        println!("{name}: rsph {} points, GenCase {}", ours.len(), want.len());
+        assert_eq!(ours, want, "{name}: rsph's points are GenCase's");
+    }
+}

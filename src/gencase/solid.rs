@@ -97,7 +97,7 @@ pub fn surfaces(lat: &Lattice, mat: &MatrixState, mode: DrawMode, tris: &[Tri], 
 /// - Without `autofill` or `advanced` GenCase draws only the triangles, whatever the draw
 ///   mode: in 16_ChronoZipLine (mode full) the ragdoll's closed head and body meshes are
 ///   hollow shells.
-/// - `autofill` (not advanced) adds the cells the surface encloses: GenCase logs a fillbox
+/// - `autofill` (not advanced) adds the cells the surface encloses, in any draw mode but wire: GenCase logs a fillbox
 ///   domain for it (46's `.out`: "FileDbgDomains> ..._dbg-fillbox.vtk"), and a flood of the
 ///   outside from the mesh's bounding box, 6-connected, with the rest filled, gives
 ///   46_AdvDrawFileTetrapod's mk 10 (2903 points) exactly. See [`enclosed`].
@@ -117,15 +117,12 @@ pub fn mesh(lat: &Lattice, mat: &MatrixState, mode: DrawMode, tris: &[Tri], auto
     raster::dedup(&mut surf);
     // (Crossing parity of the snapped triangles gives the same 2903 points in 46; the flood
     // is kept for GenCase's log.)
+    // The surface and what it encloses, whatever the draw mode (probes AF/AG in
+    // compat-tests/data/gencase_probes/autofill: a closed hexagonal prism gives GenCase's 111
+    // points in 2D and 2,331 in 3D in modes full, solid and face alike).
     let inner = enclosed(lat, &surf);
-    match mode {
-        DrawMode::Solid => out.extend(inner),
-        DrawMode::Face => out.extend(surf),
-        _ => {
-            out.extend(surf);
-            out.extend(inner);
-        }
-    }
+    out.extend(surf);
+    out.extend(inner);
 }
 
 /// Cells enclosed by `surf` (sorted, distinct cell indices): those of the surface's bounding
