@@ -360,3 +360,20 @@ impl BlockPrint {
         }
     }
 }
+
+/// rsph gencase on a loaded case, or why not: the reader's error, or the feature it refuses
+/// and where, as the GenCase tallies print them.
+pub fn generate_or_refusal(case: Result<rsph::case::Case, rsph::case::CaseError>) -> Result<rsph::gencase::Generated, String> {
+    let case = case.map_err(|e| format!("read: {e}"))?;
+    rsph::gencase::generate(&case).map_err(|e| match e {
+        rsph::case::CaseError::Unsupported { feature, at } => format!("unsupported: {feature} at {}", at.path),
+        e => format!("{e}"),
+    })
+}
+
+/// Positions as sorted integer keys (to a nanometre), for comparing point sets exactly.
+pub fn sorted_keys(pos: &[[f64; 3]]) -> Vec<(i64, i64, i64)> {
+    let mut v: Vec<_> = pos.iter().map(|p| ((p[0] * 1e9).round() as i64, (p[1] * 1e9).round() as i64, (p[2] * 1e9).round() as i64)).collect();
+    v.sort();
+    v
+}

@@ -11,8 +11,7 @@
 use std::path::{Path, PathBuf};
 
 use compat_tests::*;
-use rsph::case::{Case, CaseError};
-use rsph::gencase::generate;
+use rsph::case::Case;
 use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching exactly: a regression below this fails. Raise it as rules
@@ -60,14 +59,9 @@ fn check(name: &str) -> Outcome {
     let xml = refdir.join(format!("{stem}.xml"));
     // rsph writes where GenCase did (OUT/<stem>, the name shape files are read back by).
     let out = std::env::temp_dir().join(format!("rsph-gencase-broad-{}", std::process::id())).join(name).join(&stem);
-    let case = match Case::load_as(&def, None, Some(&out)) {
-        Ok(c) => c,
-        Err(e) => return Outcome::Refused(format!("read: {e}")),
-    };
-    let g = match generate(&case) {
+    let g = match generate_or_refusal(Case::load_as(&def, None, Some(&out))) {
         Ok(g) => g,
-        Err(CaseError::Unsupported { feature, at }) => return Outcome::Refused(format!("unsupported: {feature} at {}", at.path)),
-        Err(e) => return Outcome::Refused(format!("{e}")),
+        Err(why) => return Outcome::Refused(why),
     };
     let warned = !g.warnings.is_empty();
     let differs = |why: String| Outcome::Differs { why, warned };

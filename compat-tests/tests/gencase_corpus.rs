@@ -5,8 +5,7 @@
 use std::path::Path;
 
 use compat_tests::*;
-use rsph::case::{Case, CaseError};
-use rsph::gencase::generate;
+use rsph::case::Case;
 use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching: a regression below this many exact matches fails.
@@ -40,14 +39,9 @@ fn check(stem: &str, corpus: &Path, refdir: &Path, alarms: &mut Vec<String>) -> 
     // Generated as GenCase's output (its name, in a scratch folder), as `rsph gencase DEF
     // OUT/NAME` does.
     let out = std::env::temp_dir().join(format!("rsph-gencase-corpus-{}", std::process::id())).join(xml.file_stem().unwrap_or_default());
-    let case = match load_corpus_case_as(corpus, stem, Some(&out)) {
-        Ok(c) => c,
-        Err(e) => return Outcome::Refused(format!("read: {e}")),
-    };
-    let g = match generate(&case) {
+    let g = match generate_or_refusal(load_corpus_case_as(corpus, stem, Some(&out))) {
         Ok(g) => g,
-        Err(CaseError::Unsupported { feature, at }) => return Outcome::Refused(format!("unsupported: {feature} at {}", at.path)),
-        Err(e) => return Outcome::Refused(format!("{e}")),
+        Err(why) => return Outcome::Refused(why),
     };
     alarms.extend(false_alarms(stem, &g, &std::fs::read_to_string(xml.with_extension("out")).unwrap_or_default()));
     let want = match gencase_blocks(&xml) {

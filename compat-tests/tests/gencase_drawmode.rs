@@ -51,11 +51,7 @@ fn round_shapes_draw_modes_match_gencase() {
     for name in ["S3solid", "C3solid", "S2solid", "C2solid", "S3full", "S3face"] {
         let g = rsph::gencase::generate(&rsph::case::Case::load(&dir.join(format!("{name}_Def.xml"))).unwrap()).unwrap();
         let theirs = PartData::read(dir.join(format!("{name}.bi4"))).unwrap();
-        let key = |p: [f64; 3]| ((p[0] * 1e9).round() as i64, (p[1] * 1e9).round() as i64, (p[2] * 1e9).round() as i64);
-        let mut ours: Vec<_> = g.particles.pos.iter().map(|&p| key(p)).collect();
-        let mut want: Vec<_> = theirs.pos.iter().map(|&p| key(p)).collect();
-        ours.sort();
-        want.sort();
+        let (ours, want) = (compat_tests::sorted_keys(&g.particles.pos), compat_tests::sorted_keys(&theirs.pos));
         println!("{name}: rsph {} points, GenCase {}", ours.len(), want.len());
         assert_eq!(ours, want, "{name}: rsph's points are GenCase's");
     }
@@ -67,16 +63,12 @@ fn round_shapes_draw_modes_match_gencase() {
 #[test]
 fn mesh_autofill_ignores_draw_mode() {
     let dir = data().join("autofill");
-    let key = |p: [f64; 3]| ((p[0] * 1e9).round() as i64, (p[1] * 1e9).round() as i64, (p[2] * 1e9).round() as i64);
     for (name, reference) in [("AFfull", "AFfull"), ("AFsolid", "AFsolid"), ("AFface", "AFface"), ("AGfull", "AGfull"), ("AGsolid", "AGfull"), ("AGface", "AGfull")] {
         let g = rsph::gencase::generate(&rsph::case::Case::load(&dir.join(format!("{name}_Def.xml"))).unwrap()).unwrap();
         let theirs = PartData::read(dir.join(format!("{reference}.bi4"))).unwrap();
         let log = std::fs::read_to_string(dir.join(format!("{name}.out"))).unwrap();
         assert!(log.contains(&format!("Total particles: {}", if theirs.npok() > 999 { format!("{},{:03}", theirs.npok() / 1000, theirs.npok() % 1000) } else { theirs.npok().to_string() })), "{name}: GenCase's count is {reference}'s");
-        let mut ours: Vec<_> = g.particles.pos.iter().map(|&p| key(p)).collect();
-        let mut want: Vec<_> = theirs.pos.iter().map(|&p| key(p)).collect();
-        ours.sort();
-        want.sort();
+        let (ours, want) = (compat_tests::sorted_keys(&g.particles.pos), compat_tests::sorted_keys(&theirs.pos));
         println!("{name}: rsph {} points, GenCase {}", ours.len(), want.len());
         assert_eq!(ours, want, "{name}: rsph's points are GenCase's");
     }
