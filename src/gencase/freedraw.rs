@@ -32,8 +32,10 @@
 //! come as z = -0.03, 0, -0.06 in places); rsph sorts by nearest lattice cell, x slowest,
 //! then by position.
 //!
-//! Boxes in 3D, and rotated ones, follow the same per-edge rule in the box's own frame (no
-//! GenCase positions exist for them in the corpus: 23 is one of the cases GenCase stalled on).
+//! Boxes in 3D, and rotated ones, follow the same per-edge rule in the box's own frame, unchecked:
+//! corpus 23, the one case with such boxes, differs from GenCase in other shapes first (its
+//! GenCase output is in the broad set, `compat-tests/data/gencase_broad/corpus_23_INLHopperFlow`,
+//! where rsph warns).
 //! Cylinders and spheres are [`super::free_round`]'s (probed on single shapes; translations
 //! only, no sphere layers, nothing reaching past the last lattice points). Their lattice
 //! cells are those within 0.75 dp of the shape in modes full and solid, within 0.6 dp of its
