@@ -16,7 +16,7 @@ use rsph::io::partdata::PartData;
 
 /// Cases that must keep matching exactly: a regression below this fails. Raise it as rules
 /// are added.
-const MIN_MATCHING: usize = 237;
+const MIN_MATCHING: usize = 238;
 /// Cases whose particles differ from GenCase's with no rsph warning: the issue asks for none;
 /// this ceiling may only go down.
 const MAX_SILENT: usize = 8;

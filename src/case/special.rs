@@ -357,10 +357,11 @@ fn read_accinputs(cx: &mut Ctx, el: &Element) -> Result<Vec<AccInput>, CaseError
             cx.unsupported(c, "<accinput mkbound> (acceleration of a floating body)", Stage::Solver);
             continue;
         }
-        for old in ["mkfluid", "datafile"] {
-            if let Some(e) = c.child(old) {
-                return Err(cx.err(e, format!("<{old}> inside <accinput> is the old format (DualSPHysics refuses it too): use the mkfluid attribute and <acctimesfile>")));
-            }
+        // The solver's business only: GenCase generates such a case (v5.0 example
+        // CaseSloshingAcc_LiquidGas), DualSPHysics v5.4 refuses to run it.
+        if let Some(e) = ["mkfluid", "datafile"].iter().find_map(|old| c.child(old)) {
+            cx.unsupported(e, format!("<{}> inside <accinput>, the old format (DualSPHysics refuses it too): use the mkfluid attribute and <acctimesfile>", e.name), Stage::Solver);
+            continue;
         }
         let raw = c.attr("mkfluid").ok_or_else(|| cx.err(c, "<accinput> needs mkfluid=\"...\""))?;
         let mkfluid = super::motion::mk_list(cx, c, raw)?;
