@@ -410,13 +410,8 @@ fn offset_sides(segs: &[(DVec3, DVec3)], dir: DVec3, off: f64, closed: bool) -> 
         }
         let j = j % n;
         if let Some(p) = meet(moved[i], moved[j]) {
-            let beyond = |(a, b): (DVec3, DVec3), p: DVec3, end: DVec3| (p - end).dot(b - a) * (end - a).dot(b - a).signum() > 0.0;
-            if std::env::var_os("RSPH_EXT_MODE").is_none() || beyond(moved[i], p, moved[i].1) {
-                out[i].1 = p;
-            }
-            if std::env::var_os("RSPH_EXT_MODE").is_none() || (p - moved[j].0).dot(moved[j].0 - moved[j].1) > 0.0 {
-                out[j].0 = p;
-            }
+            out[i].1 = p;
+            out[j].0 = p;
         }
     }
     out
