@@ -129,6 +129,17 @@ pub struct PhaseConst {
     pub cs: f64,
     pub mass: f64,
     pub hbp: crate::solver::rheology::HbpParams,
+    /// rsph's Coulomb bed friction (`<bedfriction>`, `solver::bed_friction`).
+    pub bed: Option<BedFriction>,
+}
+
+/// A phase's bed friction, resolved: tan φ_b, and the pore pressure's still-water level and
+/// ρ_w·|g| (None: dry bed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BedFriction {
+    pub angle_deg: f64,
+    pub mu: f64,
+    pub pore: Option<(f64, f64)>,
 }
 
 /// The multiphase non-Newtonian configuration (`RheologyTreatment` = 2 with `<nnphases>`).
@@ -586,6 +597,9 @@ impl Scene {
             }
         };
         let floating = floating(case, particles, &FloatingUse { boundary, shifting: shift_mode, multiphase: multiphase.is_some(), periodic: periodic.iter().any(Option::is_some), massfluid: c.massfluid })?;
+        if multiphase.as_ref().is_some_and(|m| m.phases.iter().any(|ph| ph.bed.is_some())) && (motion.is_some() || floating.is_some()) {
+            bail!("{}: unsupported: <bedfriction> with moving or floating boundaries (the bed friction takes the walls as fixed)", case.file.display());
+        }
         if !case.special.outputparts.is_empty() {
             notes.push("<special><outputparts> filters are ignored: every particle is saved".into());
         }
@@ -731,6 +745,20 @@ impl Scene {
 /// Resolves `<nnphases>` as DualSPHysics 5.0-NNewtonian does (`InitMultiPhase`,
 /// `ConfigConstantsMP`): phases sorted by mkfluid, B_k from the phase's csound or the case's
 /// cs0, masses ρ_k·dp^dim, each fluid mk block bound to its phase.
+/// `<bedfriction>` resolved; the pore pressure needs gravity along −z (its level is a z).
+fn bed_friction(b: &crate::case::special::BedFrictionDef, lightest: f64, gravity: glam::DVec3) -> Result<BedFriction> {
+    let pore = match b.swl {
+        None => None,
+        Some(swl) => {
+            if gravity.x != 0.0 || gravity.y != 0.0 || gravity.z >= 0.0 {
+                bail!("swl needs gravity along -z (gravity is {gravity})");
+            }
+            Some((swl, b.porerhop.unwrap_or(lightest) * -gravity.z))
+        }
+    };
+    Ok(BedFriction { angle_deg: b.angle_deg, mu: b.angle_deg.to_radians().tan(), pore })
+}
+
 fn multiphase(case: &Case, c: &Constants, ps: &ParticleSet, ov: &Overrides, notes: &mut Vec<String>) -> Result<Option<MultiPhase>> {
     let p = &case.params;
     let file = case.file.display();
@@ -754,6 +782,7 @@ fn multiphase(case: &Case, c: &Constants, ps: &ParticleSet, ov: &Overrides, note
     let mut src: Vec<&crate::case::special::Phase> = case.special.phases.iter().collect();
     src.sort_by_key(|ph| ph.mkfluid);
     let dpk = if c.data2d { c.dp * c.dp } else { c.dp * c.dp * c.dp };
+    let lightest = src.iter().map(|p| p.rhop).fold(f64::INFINITY, f64::min);
     let mut phases = Vec::new();
     for ph in src {
         if ph.phasetype != 0 {
@@ -763,7 +792,8 @@ fn multiphase(case: &Case, c: &Constants, ps: &ParticleSet, ov: &Overrides, note
         let cs = ph.csound.unwrap_or(0.0);
         let csb = if cs != 0.0 { cs } else { c.cs0 };
         let hbp = crate::solver::rheology::HbpParams::from_phase(ph)?;
-        phases.push(PhaseConst { mkfluid: ph.mkfluid, rho0: ph.rhop, gamma, b: csb * csb * ph.rhop / gamma, cs, mass: ph.rhop * dpk, hbp });
+        let bed = ph.bed_friction.as_ref().map(|b| bed_friction(b, lightest, c.gravity)).transpose().map_err(|e| anyhow!("{file}: <phase mkfluid=\"{}\"><bedfriction>: {e}", ph.mkfluid))?;
+        phases.push(PhaseConst { mkfluid: ph.mkfluid, rho0: ph.rhop, gamma, b: csb * csb * ph.rhop / gamma, cs, mass: ph.rhop * dpk, hbp, bed });
     }
     if phases.len() > u8::MAX as usize {
         bail!("{file}: {} phases; at most 255 are supported", phases.len());
@@ -843,6 +873,10 @@ impl fmt::Display for Scene {
                     "  Phase {k} (mkfluid {}): rho0={} gamma={} CteB={} cs={} mass={} visco={} tau_yield={} HBP_m={} HBP_n={} tau_max={}",
                     ph.mkfluid, ph.rho0, ph.gamma, ph.b, ph.cs, ph.mass, h.k, h.tau_y, h.m, h.n, h.tau_max
                 )?;
+                if let Some(b) = &ph.bed {
+                    let pore = b.pore.map_or("dry bed".to_string(), |(swl, pg)| format!("pore pressure {pg} Pa/m below z = {swl}"));
+                    writeln!(f, "    BedFriction (rsph): Coulomb, angle {} deg (tan {}), {pore}", b.angle_deg, b.mu)?;
+                }
             }
         } else {
             writeln!(f, "Viscosity=\"{vn}\"\n  Visco={vv}\n  ViscoBoundFactor={}", self.visco_bound_factor)?;

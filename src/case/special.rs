@@ -112,6 +112,20 @@ pub struct Phase {
     pub hbp_m: f64,
     pub hbp_n: f64,
     pub phasetype: u32,
+    /// `<bedfriction>`: rsph's Coulomb friction of this phase on the walls
+    /// (`solver::bed_friction`); DualSPHysics-NNewtonian rejects the element.
+    pub bed_friction: Option<BedFrictionDef>,
+}
+
+/// `<phase><bedfriction angle="φ_b" swl="z" porerhop="ρ"/>`: the bed friction angle in
+/// degrees; with `swl`, the normal stress is the effective one, less a hydrostatic pore
+/// pressure below that still-water level (`porerhop`: the pore fluid's density, by default
+/// the lightest phase's).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BedFrictionDef {
+    pub angle_deg: f64,
+    pub swl: Option<f64>,
+    pub porerhop: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -308,12 +322,12 @@ fn length(cx: &Ctx, el: &Element, child: &str) -> Result<Option<Length>, CaseErr
 }
 
 fn read_phases(cx: &mut Ctx, el: &Element) -> Result<Vec<Phase>, CaseError> {
-    const KNOWN: &[&str] = &["rhop", "csound", "gamma", "visco", "tau_yield", "tau_max", "bi_multi", "hbp_n", "hbp_m", "cohesion", "phi", "phasetype"];
+    const KNOWN: &[&str] = &["rhop", "csound", "gamma", "visco", "tau_yield", "tau_max", "bi_multi", "hbp_n", "hbp_m", "cohesion", "phi", "phasetype", "bedfriction"];
     let mut out: Vec<Phase> = Vec::new();
     for p in el.children_named("phase") {
         for c in p.elements() {
             if !KNOWN.contains(&c.name.to_ascii_lowercase().as_str()) {
-                return Err(cx.err(c, format!("unknown phase property <{}> (DualSPHysics rejects it too)", c.name)));
+                return Err(cx.err(c, format!("unknown phase property <{}> (DualSPHysics rejects it too; rsph adds only <bedfriction>)", c.name)));
             }
         }
         let req = |n: &str| -> Result<f64, CaseError> {
@@ -333,6 +347,7 @@ fn read_phases(cx: &mut Ctx, el: &Element) -> Result<Vec<Phase>, CaseError> {
             hbp_m: req("HBP_m")?,
             hbp_n: req("HBP_n")?,
             phasetype: req("phasetype")? as u32,
+            bed_friction: p.child("bedfriction").map(|b| read_bed_friction(cx, b)).transpose()?,
         };
         if phase.phasetype != 0 {
             return Err(cx.err(p, format!("phasetype {} is not supported (only 0, non-Newtonian, as in DualSPHysics 5.0)", phase.phasetype)));
@@ -344,6 +359,18 @@ fn read_phases(cx: &mut Ctx, el: &Element) -> Result<Vec<Phase>, CaseError> {
     }
     out.sort_by_key(|p| p.mkfluid);
     Ok(out)
+}
+
+fn read_bed_friction(cx: &Ctx, b: &Element) -> Result<BedFrictionDef, CaseError> {
+    let angle_deg = cx.req_num(b, "angle")?;
+    if !(0.0..90.0).contains(&angle_deg) {
+        return Err(cx.err(b, format!("<bedfriction angle=\"{angle_deg}\">: the friction angle must be in [0, 90) degrees")));
+    }
+    let porerhop = cx.num(b, "porerhop")?;
+    if porerhop.is_some_and(|r| r <= 0.0) {
+        return Err(cx.err(b, "<bedfriction porerhop> must be positive".to_string()));
+    }
+    Ok(BedFrictionDef { angle_deg, swl: cx.num(b, "swl")?, porerhop })
 }
 
 fn read_accinputs(cx: &mut Ctx, el: &Element) -> Result<Vec<AccInput>, CaseError> {

@@ -11,6 +11,7 @@
 
 pub mod accinput;
 pub mod batch;
+pub mod bed_friction;
 pub mod cells;
 pub mod dbc;
 pub mod ddt;
@@ -691,7 +692,19 @@ impl Solver {
                 ks2: kernel::support2(h),
                 eta2: tc.eta2 as f32,
                 mass_bound: scene.mass_bound as f32,
-                phases: m.phases.iter().map(|ph| PhaseHot { mass: ph.mass as f32, khc: (khc * ph.cs) as f32, hbp: rheology::Hbp32::new(&ph.hbp) }).collect(),
+                phases: m
+                    .phases
+                    .iter()
+                    .map(|ph| PhaseHot {
+                        mass: ph.mass as f32,
+                        khc: (khc * ph.cs) as f32,
+                        hbp: rheology::Hbp32::new(&ph.hbp),
+                        bed: ph.bed.map_or(Default::default(), |b| {
+                            let (swl, pore) = b.pore.unwrap_or((0.0, 0.0));
+                            bed_friction::BedHot { on: true, mu: b.mu as f32, swl: swl as f32, pore: pore as f32 }
+                        }),
+                    })
+                    .collect(),
                 ddt: match scene.ddt {
                     Ddt::None => NnDdt::None,
                     Ddt::Molteni => NnDdt::Molteni(Molteni::make(&unit)),
@@ -707,6 +720,7 @@ impl Solver {
                     Ddt::Fourtakas => true,
                     Ddt::None | Ddt::FourtakasFull => false,
                 },
+                bed_dt: 0.0,
             };
             Nn { consts, interact: nn_pick(&scene, m.grad, m.visco), taits: m.phases.iter().map(|ph| Tait::multiphase(ph.b, ph.rho0, ph.gamma)).collect(), buffers: Default::default() }
         });
@@ -1130,6 +1144,11 @@ impl Solver {
         let rho0 = self.scene.rho0 as f32;
         let mut modif = 0;
         self.follow_visco_time();
+        if let Some(nn) = &mut self.nn {
+            // Symplectic integrates with dt_pre; Verlet with the dt its forces give, the last one's.
+            let symplectic = matches!(self.scene.step, StepAlgorithm::Symplectic);
+            nn.consts.bed_dt = if symplectic || self.nstep == 0 { self.dt_pre } else { self.last.dt } as f32;
+        }
         let (dt, counts, eval) = match self.scene.step {
             StepAlgorithm::Verlet { euler_every } => {
                 self.mdbc_correction(false);

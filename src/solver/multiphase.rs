@@ -37,6 +37,7 @@ use rayon::prelude::*;
 use super::batch::{lane_max, lane_sum, real_mask, real_only, Batch, Contrib, BATCH, BLOCK};
 use super::isa::Isa;
 use super::cells::{Grid, Spans};
+use super::bed_friction::{BedHot, WallSums};
 use super::ddt::{DdtTerm, Fourtakas, Molteni};
 use super::forces::{Counts, GhostGroups, Hot, CHUNK};
 use super::kernel::Kernel;
@@ -54,6 +55,8 @@ pub struct PhaseHot {
     /// DDTkh·c_k = 2h·δ·c_k (0 when the phase gives no csound: DDT is off for it).
     pub khc: f32,
     pub hbp: Hbp32,
+    /// rsph's bed friction ([`super::bed_friction`]; `on` false: none).
+    pub bed: BedHot,
 }
 
 /// The density diffusion variant, with khc = 1 (each particle scales its sum by its phase's khc).
@@ -95,6 +98,8 @@ pub struct NnConsts {
     /// A wall neighbour switches the density diffusion off (DBC walls; with mDBC walls Molteni's
     /// term is not switched off, but walls have no phase, so they take no part in it).
     pub walls_stop_ddt: bool,
+    /// The dt the step integrates these forces with (bed friction stops a particle within it).
+    pub bed_dt: f32,
 }
 
 impl NnConsts {
@@ -154,10 +159,13 @@ impl Me {
 
     /// The v_ab of the viscous terms: no slip at a DBC wall neighbour (`BOUND`), where the wall
     /// mirrors the velocity (2v_a); `dv` with a slip-mode mDBC wall (`slip`: its velocity is
-    /// then its tangential one) and with a fluid neighbour.
+    /// then its tangential one) and with a fluid neighbour; none at a wall where a's phase has
+    /// bed friction (`bed`: the friction is the wall's grip).
     #[inline(always)]
-    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3], slip: bool) -> [f32; 3] {
-        if BOUND && !slip {
+    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3], slip: bool, bed: bool) -> [f32; 3] {
+        if BOUND && bed {
+            [0.0; 3]
+        } else if BOUND && !slip {
             self.v.map(|v| 2.0 * v)
         } else {
             dv
@@ -176,6 +184,8 @@ struct Acc {
     sh: [f32; 4],
     sh_cancel: bool,
     grad: Sym,
+    /// Bed friction: the wall neighbours' sums.
+    wall: WallSums,
     real: u32,
     checked: u32,
 }
@@ -551,9 +561,16 @@ pub fn pass1<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Ke
                 let me = Me::load::<D3, K>(fl, i, false, CONSTEQ, CONSTEQ);
                 let pha = &nc.phases[me.phase as usize];
                 let mut acc = Acc::default();
-                let f = Pass1::<I, D3, SPH, CONSTEQ, K> { k, nc, me, pow, shift_on, bound_cancels, isa: PhantomData };
+                let bed = pha.bed.on();
+                let f = Pass1::<I, D3, SPH, CONSTEQ, K> { k, nc, me, pow, shift_on, bound_cancels, bed, isa: PhantomData };
                 neighbours::<I, D3, _>(&f, nc.ks2, grid, &me, fl, fbegin, bd, bbegin, gh, w, &mut acc);
                 ace_c[q] = acc.ace;
+                if bed {
+                    let af = pha.bed.accel(&acc.wall, me.v, me.z, nc.bed_dt);
+                    for c in 0..3 {
+                        ace_c[q][c] += af[c];
+                    }
+                }
                 ar_c[q] = acc.ar + if nc.ddt.active() && !acc.ddt_off { acc.delta * pha.khc } else { 0.0 };
                 if SPH {
                     gr_c[q] = acc.grad;
@@ -590,6 +607,8 @@ struct Pass1<'a, I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K
     pow: bool,
     shift_on: bool,
     bound_cancels: bool,
+    /// a's phase has bed friction.
+    bed: bool,
     isa: PhantomData<I>,
 }
 
@@ -665,7 +684,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
             (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
             let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
             w.c.visc[s] = dot * irr;
-            let dvv = me.dv_visc::<BOUND>(dv, nc.slip_walls);
+            let dvv = me.dv_visc::<BOUND>(dv, nc.slip_walls, self.bed);
             if SPH {
                 let mut gr = [0.0f32; 6];
                 velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
@@ -682,6 +701,14 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
                 w.c.ace[1][s] = p_vpm * fr[1];
             }
             w.c.ace[2][s] = p_vpm * fr[2];
+        }
+        if BOUND && self.bed {
+            let b = &w.b;
+            for s in 0..n.min(BATCH) {
+                let dy = if D3 { b.s.dy[s] } else { 0.0 };
+                let c = -w.mass[s] * me.irho * b.irho[s] * w.fac[s];
+                acc.wall.add(c, [b.s.dx[s], dy, b.s.dz[s]], me.press + b.press[s]);
+            }
         }
         if sh_on {
             // A loop of its own: a run-time condition inside the main loop keeps it scalar.
@@ -716,7 +743,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
                 let b = &w.b;
                 let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
                 let dy = if D3 { b.s.dy[s] } else { 0.0 };
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls);
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls, self.bed);
                 let (eta, mass, irho_b) = (w.eta[s], w.mass[s], b.irho[s]);
                 let a = if CONSTEQ {
                     let fac = w.fac[s];
@@ -856,11 +883,12 @@ pub fn pass2<I: Isa, const D3: bool, const CONSTEQ: bool, K: Kernel>(
             let i = ci * CHUNK + q;
             let me = Me::load::<D3, K>(fl, i, true, CONSTEQ, stress);
             let mut acc = Acc::default();
+            let bed = nc.phases[me.phase as usize].bed.on();
             if stress {
-                let f = Pass2::<I, D3, CONSTEQ, true, K> { k, nc, me, isa: PhantomData };
+                let f = Pass2::<I, D3, CONSTEQ, true, K> { k, nc, me, bed, isa: PhantomData };
                 replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             } else {
-                let f = Pass2::<I, D3, CONSTEQ, false, K> { k, nc, me, isa: PhantomData };
+                let f = Pass2::<I, D3, CONSTEQ, false, K> { k, nc, me, bed, isa: PhantomData };
                 replay::<D3, _>(&f, cp, q, &me, groups, w, &mut acc);
             }
             let a = &mut ace_c[q];
@@ -879,6 +907,8 @@ struct Pass2<'a, I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool
     k: &'a K,
     nc: &'a NnConsts,
     me: Me,
+    /// a's phase has bed friction: its walls take no part in the viscous term.
+    bed: bool,
     isa: PhantomData<I>,
 }
 
@@ -887,6 +917,10 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
     fn flush<const BOUND: bool>(&self, w: &mut Work, acc: &mut Acc, g: &Hot) {
         let n = w.b.s.n;
         if n == 0 {
+            return;
+        }
+        if BOUND && self.bed {
+            w.b.s.n = 0;
             return;
         }
         let (k, nc, me) = (self.k, self.nc, &self.me);
@@ -962,7 +996,7 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
                 a = [c * t[0], c * t[1], c * t[2]];
             }
             if !CONSTEQ {
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls);
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls, false);
                 let eb = w.eta[s];
                 // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
                 // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
