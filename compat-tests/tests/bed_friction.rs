@@ -73,3 +73,21 @@ fn a_bed_steeper_than_the_friction_holds_the_slab() {
     println!("phi_b 55: slab acceleration {a:.4} m/s2 (a rigid block at rest: 0; free: {:.3})", block(0.0));
     assert!(a < 0.3, "{a} m/s2");
 }
+
+/// A friction angle outside [0, 90) is refused, naming the file, the line and the element.
+#[test]
+fn a_bad_friction_angle_names_file_line_and_element() {
+    let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/bed_friction/BlockOnSlope_Def.xml");
+    let out = std::env::temp_dir().join(format!("rsph-bedfriction-bad-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    std::fs::create_dir_all(&out).unwrap();
+    let case = out.join("Bad_Def.xml");
+    let text = std::fs::read_to_string(&src).unwrap();
+    let line = text.lines().position(|l| l.contains("<bedfriction angle")).unwrap() + 1;
+    std::fs::write(&case, text.replace("ANGLE", "95")).unwrap();
+    let (code, msg) = compat_tests::rsph_exit(&["run", case.to_str().unwrap(), out.join("run").to_str().unwrap(), "--quiet"]);
+    println!("exit {code}: {msg}");
+    assert_ne!(code, 0);
+    assert!(msg.contains(&format!("Bad_Def.xml:{line}:")) && msg.contains("bedfriction") && msg.contains("[0, 90)"), "{msg}");
+    let _ = std::fs::remove_dir_all(&out);
+}
