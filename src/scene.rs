@@ -742,9 +742,6 @@ impl Scene {
     }
 }
 
-/// Resolves `<nnphases>` as DualSPHysics 5.0-NNewtonian does (`InitMultiPhase`,
-/// `ConfigConstantsMP`): phases sorted by mkfluid, B_k from the phase's csound or the case's
-/// cs0, masses ρ_k·dp^dim, each fluid mk block bound to its phase.
 /// `<bedfriction>` resolved; the pore pressure needs gravity along −z (its level is a z).
 fn bed_friction(b: &crate::case::special::BedFrictionDef, lightest: f64, gravity: glam::DVec3) -> Result<BedFriction> {
     let pore = match b.swl {
@@ -759,6 +756,9 @@ fn bed_friction(b: &crate::case::special::BedFrictionDef, lightest: f64, gravity
     Ok(BedFriction { angle_deg: b.angle_deg, mu: b.angle_deg.to_radians().tan(), pore })
 }
 
+/// Resolves `<nnphases>` as DualSPHysics 5.0-NNewtonian does (`InitMultiPhase`,
+/// `ConfigConstantsMP`): phases sorted by mkfluid, B_k from the phase's csound or the case's
+/// cs0, masses ρ_k·dp^dim, each fluid mk block bound to its phase.
 fn multiphase(case: &Case, c: &Constants, ps: &ParticleSet, ov: &Overrides, notes: &mut Vec<String>) -> Result<Option<MultiPhase>> {
     let p = &case.params;
     let file = case.file.display();
