@@ -130,6 +130,10 @@ pub fn report(case: &Case) -> Report {
                 fmt_num(ph.hbp_m),
                 fmt_num(ph.hbp_n)
             );
+            if let Some(b) = &ph.bed_friction {
+                let pore = b.swl.map_or("dry bed".to_string(), |z| format!("pore pressure below z = {}", fmt_num(z)));
+                let _ = writeln!(s, "    bed friction (rsph's extension; DualSPHysics rejects it): angle {} deg, {pore}", fmt_num(b.angle_deg));
+            }
         }
     }
     let from_output = || -> Option<(crate::case::constants::Constants, crate::particles::ParticleSet)> {
