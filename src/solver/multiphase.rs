@@ -159,13 +159,11 @@ impl Me {
 
     /// The v_ab of the viscous terms: no slip at a DBC wall neighbour (`BOUND`), where the wall
     /// mirrors the velocity (2v_a); `dv` with a slip-mode mDBC wall (`slip`: its velocity is
-    /// then its tangential one) and with a fluid neighbour; none at a wall where a's phase has
-    /// bed friction (`bed`: the friction is the wall's grip).
+    /// then its tangential one) and with a fluid neighbour. Pass 1 scales it by
+    /// 0 where a's phase has bed friction (its flush's `wall_visc`).
     #[inline(always)]
-    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3], slip: bool, bed: bool) -> [f32; 3] {
-        if BOUND && bed {
-            [0.0; 3]
-        } else if BOUND && !slip {
+    fn dv_visc<const BOUND: bool>(&self, dv: [f32; 3], slip: bool) -> [f32; 3] {
+        if BOUND && !slip {
             self.v.map(|v| 2.0 * v)
         } else {
             dv
@@ -661,6 +659,9 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
             w.gather::<I, D3, BOUND, true, K>(nc, me, g);
         }
         let np = w.b.padded().min(BATCH);
+        // 0 at a wall where a's phase has bed friction (the friction is the wall's grip), else
+        // 1: a factor, not a branch, so the slot loops stay vectorised.
+        let wall_visc = if BOUND && self.bed { 0.0f32 } else { 1.0 };
         // The terms that do not need η, branch-free over the slots (padding gives F = 0).
         let rm = real_mask(n, np);
         for s in 0..np {
@@ -684,7 +685,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
             (w.fac[s], w.irr[s], w.drfr[s]) = (fac, irr, drfr);
             let dot = dx * dv[0] + dy * dv[1] + dz * dv[2];
             w.c.visc[s] = dot * irr;
-            let dvv = me.dv_visc::<BOUND>(dv, nc.slip_walls, self.bed);
+            let dvv = me.dv_visc::<BOUND>(dv, nc.slip_walls).map(|c| c * wall_visc);
             if SPH {
                 let mut gr = [0.0f32; 6];
                 velgrad::sph_grad_pair(&mut gr, mass * irho_b, dvv, fr);
@@ -743,7 +744,7 @@ impl<I: Isa, const D3: bool, const SPH: bool, const CONSTEQ: bool, K: Kernel> Fl
                 let b = &w.b;
                 let (dx, dz, rr2) = (b.s.dx[s], b.s.dz[s], b.s.rr2[s]);
                 let dy = if D3 { b.s.dy[s] } else { 0.0 };
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls, self.bed);
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls).map(|c| c * wall_visc);
                 let (eta, mass, irho_b) = (w.eta[s], w.mass[s], b.irho[s]);
                 let a = if CONSTEQ {
                     let fac = w.fac[s];
@@ -996,7 +997,7 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
                 a = [c * t[0], c * t[1], c * t[2]];
             }
             if !CONSTEQ {
-                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls, false);
+                let dvv = me.dv_visc::<BOUND>(me.dv::<D3>(b, s), nc.slip_walls);
                 let eb = w.eta[s];
                 // DualSPHysics sums η_a + η_b (twice the arithmetic mean). With the published
                 // law the pair takes twice the harmonic mean 4η_aη_b/(η_a+η_b) instead: across a
