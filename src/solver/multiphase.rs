@@ -228,18 +228,28 @@ struct Work {
 /// the same positions, once for the gradients and once for the viscous term. Replaying pass
 /// 1's batches in pass 2 spares the cell walk and the distance test of every candidate
 /// (about three per real neighbour), and flushing the same batches keeps pass 2's sums, and
-/// so its results, bit for bit those of a second walk. 4 bytes per real neighbour: about 100
-/// per fluid particle in 2D at coefh 1.
+/// so its results, bit for bit those of a second walk.
+///
+/// A batch's indices are kept as 16-bit offsets from its smallest one: a batch comes from the
+/// few cell rows (2D) or planes (3D) around one particle, so its indices span far less than
+/// 2^16 unless planes are far apart in a large 3D case; such a batch keeps each index whole, as
+/// two halves. About 2 bytes per real neighbour, 70 per fluid particle in 2D at coefh 1,
+/// instead of the 140 whole indices took (Lituya2D dp 2: the run's largest array).
 #[derive(Debug, Default)]
 pub struct ChunkPairs {
-    /// Neighbour indices within their groups, batch after batch.
-    j: Vec<u32>,
-    /// One per non-empty batch: the group (bits 16..) and the neighbour count (bits 0..16).
-    batches: Vec<u32>,
-    /// Per particle of the chunk, its first batch and its first index in `j`; one more entry
+    /// The batches' indices, batch after batch: offsets from the batch's base, or in a wide
+    /// batch each index as its low and its high half.
+    j: Vec<u16>,
+    /// One per non-empty batch: the group (bits 16..), wide (bit 15) and the neighbour count
+    /// (bits 0..15); and the base its offsets are from.
+    batches: Vec<[u32; 2]>,
+    /// Per particle of the chunk, its first batch and its first entry in `j`; one more entry
     /// at the end.
     starts: Vec<[u32; 2]>,
 }
+
+const WIDE: u32 = 1 << 15;
+const _: () = assert!(BATCH < WIDE as usize);
 
 impl ChunkPairs {
     fn clear(&mut self) {
@@ -250,12 +260,38 @@ impl ChunkPairs {
     }
 
     fn push(&mut self, gid: u32, j: &[u32]) {
-        self.batches.push(gid << 16 | j.len() as u32);
-        self.j.extend_from_slice(j);
+        let (lo, hi) = j.iter().fold((u32::MAX, 0), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        if hi - lo <= u16::MAX as u32 {
+            self.batches.push([gid << 16 | j.len() as u32, lo]);
+            self.j.extend(j.iter().map(|&v| (v - lo) as u16));
+        } else {
+            self.batches.push([gid << 16 | WIDE | j.len() as u32, 0]);
+            self.j.extend(j.iter().flat_map(|&v| [v as u16, (v >> 16) as u16]));
+        }
     }
 
     fn end_particle(&mut self) {
         self.starts.push([self.batches.len() as u32, self.j.len() as u32]);
+    }
+
+    /// Batch `b`'s group, and its indices written to `out` (as many as it holds); moves `pos`
+    /// (the batch's first entry in `j`) past it.
+    #[inline(always)]
+    fn unpack(&self, b: usize, pos: &mut usize, out: &mut [u32]) -> (usize, usize) {
+        let [rec, base] = self.batches[b];
+        let n = (rec & (WIDE - 1)) as usize;
+        if rec & WIDE == 0 {
+            for (o, &d) in out[..n].iter_mut().zip(&self.j[*pos..*pos + n]) {
+                *o = base + d as u32;
+            }
+            *pos += n;
+        } else {
+            for (o, h) in out[..n].iter_mut().zip(self.j[*pos..*pos + 2 * n].chunks_exact(2)) {
+                *o = h[0] as u32 | (h[1] as u32) << 16;
+            }
+            *pos += 2 * n;
+        }
+        ((rec >> 16) as usize, n)
     }
 }
 
@@ -277,7 +313,7 @@ pub struct PairList {
 impl PairList {
     /// Bytes held (capacity), for the memory report.
     pub fn bytes(&self) -> usize {
-        self.chunks.iter().map(|c| 4 * (c.j.capacity() + c.batches.capacity()) + 8 * c.starts.capacity()).sum()
+        self.chunks.iter().map(|c| 2 * c.j.capacity() + 8 * (c.batches.capacity() + c.starts.capacity())).sum()
     }
 }
 
@@ -434,27 +470,21 @@ fn neighbours<I: Isa, const D3: bool, F: Flush>(f: &F, ks2: f32, grid: &Grid, me
 #[inline(always)]
 fn replay<const D3: bool, F: Flush>(f: &F, cp: &ChunkPairs, q: usize, me: &Me, groups: [&Hot; 4], w: &mut Work, acc: &mut Acc) {
     let ([b0, mut pos], [b1, _]) = (cp.starts[q].map(|v| v as usize), cp.starts[q + 1].map(|v| v as usize));
-    for &rec in &cp.batches[b0..b1] {
-        let (gid, n) = ((rec >> 16) as usize, (rec & 0xffff) as usize);
-        let g = groups[gid];
-        let js = &cp.j[pos..pos + n];
-        pos += n;
+    for b in b0..b1 {
         let s = &mut w.b.s;
-        let n = n.min(BATCH);
+        let (gid, n) = cp.unpack(b, &mut pos, &mut s.j);
+        let g = groups[gid];
         if D3 {
             let (gx, gy, gz) = (&g.x[..], &g.y[..], &g.z[..]);
             for k in 0..n {
-                let j = js[k];
-                let ju = j as usize;
+                let ju = s.j[k] as usize;
                 // The arithmetic of `Slots::append`.
                 let (dx, dy, dz) = (me.x - gx[ju], me.y - gy[ju], me.z - gz[ju]);
-                (s.j[k], s.dx[k], s.dy[k], s.dz[k]) = (j, dx, dy, dz);
+                (s.dx[k], s.dy[k], s.dz[k]) = (dx, dy, dz);
                 s.rr2[k] = dx * dx + dy * dy + dz * dz;
             }
-        } else {
-            // 2D: the flush reads the positions with the rest of the record.
-            s.j[..n].copy_from_slice(&js[..n]);
         }
+        // 2D: the flush reads the positions with the rest of the record.
         s.n = n;
         if gid & 1 == 1 {
             f.flush::<true>(w, acc, g);
@@ -1021,5 +1051,39 @@ impl<I: Isa, const D3: bool, const CONSTEQ: bool, const STRESS: bool, K: Kernel>
         }
         acc.ace[2] += lane_sum(&w.c.ace[2], np);
         w.b.s.n = 0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The compact pair list gives back each batch's group and indices as pushed: narrow
+    /// batches (offsets, one at the widest span they take), wide ones (indices more than
+    /// 2^16 apart) and one with a repeated index, over two particles.
+    #[test]
+    fn pair_list_round_trip() {
+        let batches: [(u32, Vec<u32>); 4] = [(0, vec![7, 9, 10, 70_000]), (1, vec![5, 3, 65_537, 65_538]), (2, vec![100_000, 200_000]), (3, vec![4_000_000_000, 4_000_000_000])];
+        let mut cp = ChunkPairs::default();
+        cp.clear();
+        cp.push(batches[0].0, &batches[0].1);
+        cp.push(batches[1].0, &batches[1].1);
+        cp.end_particle();
+        cp.push(batches[2].0, &batches[2].1);
+        cp.push(batches[3].0, &batches[3].1);
+        cp.end_particle();
+        let mut out = [0u32; BATCH];
+        for q in 0..2 {
+            let ([b0, mut pos], [b1, _]) = (cp.starts[q].map(|v| v as usize), cp.starts[q + 1].map(|v| v as usize));
+            for (k, b) in (b0..b1).enumerate() {
+                let (gid, n) = cp.unpack(b, &mut pos, &mut out);
+                let (g, want) = &batches[2 * q + k];
+                assert_eq!((gid, &out[..n]), (*g as usize, &want[..]), "particle {q}, batch {b}");
+            }
+            assert_eq!(pos, cp.starts[q + 1][1] as usize);
+        }
+        // The first batch spans 69,993 (wide), the second 65,535 (the widest narrow one), the
+        // third 100,000 (wide), the fourth 0: 2, 1, 2 and 1 entries per index.
+        assert_eq!(cp.j.len(), 8 + 4 + 4 + 2);
     }
 }
