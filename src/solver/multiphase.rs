@@ -259,11 +259,18 @@ impl ChunkPairs {
         self.starts.push([0, 0]);
     }
 
+    #[inline(always)]
     fn push(&mut self, gid: u32, j: &[u32]) {
-        let (lo, hi) = j.iter().fold((u32::MAX, 0), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        // Two plain reductions: they vectorise, one fold over a pair does not.
+        let lo = j.iter().copied().min().unwrap_or(0);
+        let hi = j.iter().copied().max().unwrap_or(0);
         if hi - lo <= u16::MAX as u32 {
             self.batches.push([gid << 16 | j.len() as u32, lo]);
-            self.j.extend(j.iter().map(|&v| (v - lo) as u16));
+            let at = self.j.len();
+            self.j.resize(at + j.len(), 0);
+            for (d, &v) in self.j[at..].iter_mut().zip(j) {
+                *d = (v - lo) as u16;
+            }
         } else {
             self.batches.push([gid << 16 | WIDE | j.len() as u32, 0]);
             self.j.extend(j.iter().flat_map(|&v| [v as u16, (v >> 16) as u16]));
