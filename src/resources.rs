@@ -22,8 +22,8 @@ pub const GENCASE_BYTES_PER_PARTICLE: u64 = 150;
 /// Bytes per particle of a run, measured on this project's cases (Run.out's memory report and
 /// the peak resident size less the process's 15.6 MiB floor, session 15): the 3D dam break
 /// peaks at 153 B/particle at 871,855 particles and 163 at 224,353 (where the sort keeps
-/// whole elements in its scratch); the Lituya section with two phases at 58,167 particles
-/// holds 381 B/particle of arrays, 155 of them the neighbour lists of the SPH velocity
+/// whole elements in its scratch); the Lituya section with two phases at 218,042 particles
+/// peaks at 421 B/particle (session 23), 106 of them the neighbour lists of the SPH velocity
 /// gradients, which in 3D hold about five times the neighbours. The case's particle set is
 /// dropped before the solver sorts, so the start stays below the steady state.
 pub fn run_bytes_per_particle(d3: bool, multiphase: bool) -> u64 {

@@ -233,8 +233,8 @@ struct Work {
 /// A batch's indices are kept as 16-bit offsets from its smallest one: a batch comes from the
 /// few cell rows (2D) or planes (3D) around one particle, so its indices span far less than
 /// 2^16 unless planes are far apart in a large 3D case; such a batch keeps each index whole, as
-/// two halves. About 2 bytes per real neighbour, 70 per fluid particle in 2D at coefh 1,
-/// instead of the 140 whole indices took (Lituya2D dp 2: the run's largest array).
+/// two halves. On Lituya2D at dp 1 (218,042 particles, the run's largest array) the lists
+/// with their batch records take about 84 bytes per particle where whole indices took 137.
 #[derive(Debug, Default)]
 pub struct ChunkPairs {
     /// The batches' indices, batch after batch: offsets from the batch's base, or in a wide
@@ -491,7 +491,7 @@ fn replay<const D3: bool, F: Flush>(f: &F, cp: &ChunkPairs, q: usize, me: &Me, g
                 s.rr2[k] = dx * dx + dy * dy + dz * dz;
             }
         }
-        // 2D: the flush reads the positions with the rest of the record.
+        // (In 2D the flush reads the positions with the rest of the record.)
         s.n = n;
         if gid & 1 == 1 {
             f.flush::<true>(w, acc, g);
