@@ -23,9 +23,10 @@ pub const GENCASE_BYTES_PER_PARTICLE: u64 = 150;
 /// the peak resident size less the process's 15.6 MiB floor, session 15): the 3D dam break
 /// peaks at 153 B/particle at 871,855 particles and 163 at 224,353 (where the sort keeps
 /// whole elements in its scratch); the Lituya section with two phases at 218,042 particles
-/// peaks at 421 B/particle (session 23), 106 of them the neighbour lists of the SPH velocity
-/// gradients, which in 3D hold about five times the neighbours. The case's particle set is
-/// dropped before the solver sorts, so the start stays below the steady state.
+/// peaks at 421 B/particle (session 23), 106 of them the SPH velocity gradients and the
+/// neighbour lists they are computed on, which in 3D hold about five times the neighbours.
+/// The case's particle set is dropped before the solver sorts, so the start stays below the
+/// steady state.
 pub fn run_bytes_per_particle(d3: bool, multiphase: bool) -> u64 {
     match (multiphase, d3) {
         (false, _) => 175,

@@ -233,8 +233,8 @@ struct Work {
 /// A batch's indices are kept as 16-bit offsets from its smallest one: a batch comes from the
 /// few cell rows (2D) or planes (3D) around one particle, so its indices span far less than
 /// 2^16 unless planes are far apart in a large 3D case; such a batch keeps each index whole, as
-/// two halves. On Lituya2D at dp 1 (218,042 particles, the run's largest array) the lists
-/// with their batch records take about 84 bytes per particle where whole indices took 137.
+/// two halves. On Lituya2D at dp 1 (218,042 particles) the lists with the velocity gradients
+/// take 106 bytes per particle (Run.out's memory table) where whole indices made it 160.
 #[derive(Debug, Default)]
 pub struct ChunkPairs {
     /// The batches' indices, batch after batch: offsets from the batch's base, or in a wide
@@ -279,6 +279,13 @@ impl ChunkPairs {
 
     fn end_particle(&mut self) {
         self.starts.push([self.batches.len() as u32, self.j.len() as u32]);
+    }
+
+    /// Particle `q`'s batches, and the first entry of its first one in `j`.
+    #[inline(always)]
+    fn particle(&self, q: usize) -> (std::ops::Range<usize>, usize) {
+        let ([b0, pos], [b1, _]) = (self.starts[q].map(|v| v as usize), self.starts[q + 1].map(|v| v as usize));
+        (b0..b1, pos)
     }
 
     /// Batch `b`'s group, and its indices written to `out` (as many as it holds); moves `pos`
@@ -476,8 +483,8 @@ fn neighbours<I: Isa, const D3: bool, F: Flush>(f: &F, ks2: f32, grid: &Grid, me
 /// with the same offsets and r² as the walk computed them ([`ChunkPairs`]).
 #[inline(always)]
 fn replay<const D3: bool, F: Flush>(f: &F, cp: &ChunkPairs, q: usize, me: &Me, groups: [&Hot; 4], w: &mut Work, acc: &mut Acc) {
-    let ([b0, mut pos], [b1, _]) = (cp.starts[q].map(|v| v as usize), cp.starts[q + 1].map(|v| v as usize));
-    for b in b0..b1 {
+    let (batches, mut pos) = cp.particle(q);
+    for b in batches {
         let s = &mut w.b.s;
         let (gid, n) = cp.unpack(b, &mut pos, &mut s.j);
         let g = groups[gid];
@@ -1081,8 +1088,8 @@ mod tests {
         cp.end_particle();
         let mut out = [0u32; BATCH];
         for q in 0..2 {
-            let ([b0, mut pos], [b1, _]) = (cp.starts[q].map(|v| v as usize), cp.starts[q + 1].map(|v| v as usize));
-            for (k, b) in (b0..b1).enumerate() {
+            let (mine, mut pos) = cp.particle(q);
+            for (k, b) in mine.enumerate() {
                 let (gid, n) = cp.unpack(b, &mut pos, &mut out);
                 let (g, want) = &batches[2 * q + k];
                 assert_eq!((gid, &out[..n]), (*g as usize, &want[..]), "particle {q}, batch {b}");
